@@ -1,0 +1,90 @@
+// Fixed-function state of one draw: everything that selects *what* the pipeline
+// does (GLES 1.1 enables, modes, functions and factors). The values the selected
+// code merely uses (matrices, colours, references) are in Uniforms.h.
+//
+// The rasterizer reduces this to its own internal keys; callers set it freely.
+// IMPORTANT: a field added here must be honoured by src/ (vertex and fragment
+// stages) and covered by a test.
+#pragma once
+
+#include <rasterizer/Limits.h>
+
+#include <array>
+#include <cstdint>
+
+namespace tessera::rast {
+
+enum class CompareFunc : std::uint8_t { Never, Less, Equal, LEqual, Greater, NotEqual, GEqual, Always };
+
+enum class BlendFactor : std::uint8_t {
+    Zero, One,
+    SrcColor, OneMinusSrcColor, DstColor, OneMinusDstColor,
+    SrcAlpha, OneMinusSrcAlpha, DstAlpha, OneMinusDstAlpha,
+    ConstantColor, OneMinusConstantColor, ConstantAlpha, OneMinusConstantAlpha,
+    SrcAlphaSaturate
+};
+enum class BlendEquation : std::uint8_t { Add, Subtract, ReverseSubtract, Min, Max };
+
+enum class CullMode : std::uint8_t { None, Back, Front };
+enum class FrontFace : std::uint8_t { CCW, CW };
+enum class ShadeModel : std::uint8_t { Smooth, Flat };
+enum class Primitive : std::uint8_t { Triangles, TriangleStrip, TriangleFan };
+
+/// GLES 1.1 texture environment functions (§3.7.12, table 3.16).
+enum class TexEnvMode : std::uint8_t { Replace, Modulate, Decal, Blend, Add };
+enum class TexFilter : std::uint8_t {
+    Nearest, Linear,
+    NearestMipmapNearest, LinearMipmapNearest, NearestMipmapLinear, LinearMipmapLinear
+};
+enum class TexWrap : std::uint8_t { Repeat, ClampToEdge, MirroredRepeat };
+
+enum class FogMode : std::uint8_t { None, Linear, Exp, Exp2 };
+
+struct BlendState {
+    bool enabled = false;
+    BlendFactor srcColor = BlendFactor::One, dstColor = BlendFactor::Zero;
+    BlendFactor srcAlpha = BlendFactor::One, dstAlpha = BlendFactor::Zero;
+    BlendEquation colorEquation = BlendEquation::Add, alphaEquation = BlendEquation::Add;
+};
+
+struct TextureUnitState {
+    bool enabled = false;           ///< needs Uniforms::textures[unit] and a texCoord stream
+    TexEnvMode envMode = TexEnvMode::Modulate;
+    TexFilter minFilter = TexFilter::LinearMipmapLinear;
+    TexFilter magFilter = TexFilter::Linear; ///< only Nearest or Linear are meaningful
+    TexWrap wrapS = TexWrap::Repeat, wrapT = TexWrap::Repeat;
+};
+
+struct PipelineState {
+    // Primitive assembly and rasterization (GLES 1.1 §2.12, §3.5)
+    CullMode cull = CullMode::Back;
+    FrontFace frontFace = FrontFace::CCW;
+    ShadeModel shadeModel = ShadeModel::Smooth;
+    bool perspectiveCorrection = true;
+    float depthOffsetFactor = 0.0f, depthOffsetUnits = 0.0f; ///< glPolygonOffset; 0,0 = off
+
+    // Lighting (§2.12.1). Off: the primary colour is the colour stream (or Uniforms::color).
+    bool lighting = false;
+    bool twoSidedLighting = false;
+    bool localViewer = false;          ///< GL_LIGHT_MODEL_LOCAL_VIEWER (M3G localCameraLighting)
+    bool colorMaterial = false;        ///< vertex colour tracks ambient and diffuse
+    bool normalize = true;             ///< GL_NORMALIZE
+    int lightCount = 0;                ///< lights [0, lightCount) of Uniforms::lights are on
+
+    // Texturing (§3.7)
+    std::array<TextureUnitState, MAX_TEXTURE_UNITS> textureUnits{};
+
+    // Fog (§3.8), evaluated per fragment from the eye-space distance |z_eye|
+    FogMode fog = FogMode::None;
+
+    // Per-fragment operations, in GLES order (§4.1)
+    bool scissorTest = false;
+    CompareFunc alphaFunc = CompareFunc::Always;
+    bool depthTest = true;
+    CompareFunc depthFunc = CompareFunc::LEqual;
+    bool depthWrite = true;            ///< M3G: writes depth even when depthTest is false
+    BlendState blend{};
+    std::array<bool, 4> colorWriteMask{true, true, true, true}; ///< R, G, B, A
+};
+
+} // namespace tessera::rast

@@ -1,0 +1,72 @@
+// The rasterizer facade: a GLES-1.1-like immediate interface over a tile-based,
+// multithreaded back end. A frame is
+//
+//     rast.beginFrame(surfaces, viewport);
+//     rast.clear(...);  rast.draw(cmd);  ...   // recorded in submission order
+//     rast.finish();                          // tiles rendered by the workers
+//
+// draw() transforms, lights, clips and sets up the primitives on the calling
+// thread and bins them into 64×64 tiles; finish() lets the worker threads render
+// whole tiles, each tile by one thread in submission order, so output is the same
+// for any thread count. Knows nothing of the scene graph; no third-party types.
+#pragma once
+
+#include <rasterizer/DrawCommand.h>
+#include <rasterizer/Surface.h>
+
+#include <array>
+#include <cstdint>
+#include <memory>
+
+namespace tessera::rast {
+
+struct ClearParams {
+    bool color = true;
+    bool depth = true;
+    std::array<float, 4> colorValue{0, 0, 0, 0};
+    float depthValue = 1.0f;
+    std::array<bool, 4> colorWriteMask{true, true, true, true};
+    bool scissorTest = false;
+    std::array<int, 4> scissor{0, 0, 0, 0}; ///< x, y, width, height; origin top-left
+};
+
+/// Counters of the last frame (reset by beginFrame()).
+struct FrameStats {
+    std::uint64_t drawCalls = 0;
+    std::uint64_t trianglesSubmitted = 0;
+    std::uint64_t trianglesClipped = 0;   ///< needed clipping
+    std::uint64_t trianglesCulled = 0;    ///< back-face, zero-area or outside
+    std::uint64_t trianglesDropped = 0;   ///< bad index or non-finite vertex
+    std::uint64_t trianglesBinned = 0;
+    std::uint64_t binEntries = 0;         ///< (triangle, tile) pairs
+    std::uint64_t fragmentsShaded = 0;    ///< covered pixels that reached the fragment stage
+    std::uint64_t fragmentsWritten = 0;   ///< passed every test
+};
+
+class Rasterizer {
+public:
+    /// threads = 0 renders synchronously inside finish(); N > 0 starts N workers;
+    /// a negative value uses std::thread::hardware_concurrency().
+    explicit Rasterizer(int threads = -1);
+    ~Rasterizer();
+    Rasterizer(const Rasterizer&) = delete;
+    Rasterizer& operator=(const Rasterizer&) = delete;
+
+    /// Starts a frame on `surfaces` (which must stay valid until finish()).
+    /// Expects 1 ≤ width, height ≤ MAX_TARGET_SIZE.
+    void beginFrame(const Surfaces& surfaces, const Viewport& viewport);
+    void setViewport(const Viewport& viewport);
+    void clear(const ClearParams& params);
+    void draw(const DrawCommand& command);
+    /// Renders everything recorded since beginFrame(); returns when the surfaces hold it.
+    void finish();
+
+    int threadCount() const noexcept;
+    const FrameStats& stats() const noexcept;
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+} // namespace tessera::rast

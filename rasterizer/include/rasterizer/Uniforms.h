@@ -1,0 +1,64 @@
+// The values a draw's state uses: matrices, lights, material, fog parameters,
+// references, constant colours and texture bindings. GL conventions throughout:
+// column-major 4×4 matrices, colours as RGBA floats, lights given in *eye space*
+// (as glLight stores them after transforming by the model-view matrix).
+#pragma once
+
+#include <rasterizer/Limits.h>
+#include <rasterizer/Texture.h>
+
+#include <array>
+#include <memory>
+
+namespace tessera::rast {
+
+using Mat4 = std::array<float, 16>; ///< column-major, as glLoadMatrixf
+using Vec4 = std::array<float, 4>;
+
+inline constexpr Mat4 IDENTITY = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+
+/// One GL light (§2.12.1, table 2.8). position.w == 0: directional, pointing *from*
+/// position.xyz towards the origin; otherwise positional. spotCutoff 180 = not a spot.
+struct LightParams {
+    Vec4 position{0, 0, 1, 0};
+    Vec4 ambient{0, 0, 0, 1}, diffuse{0, 0, 0, 1}, specular{0, 0, 0, 1};
+    std::array<float, 3> spotDirection{0, 0, -1};
+    float spotExponent = 0.0f;
+    float spotCutoff = 180.0f; ///< degrees, [0, 90] or 180
+    float constantAttenuation = 1.0f, linearAttenuation = 0.0f, quadraticAttenuation = 0.0f;
+};
+
+struct MaterialParams {
+    Vec4 ambient{0.2f, 0.2f, 0.2f, 1}, diffuse{0.8f, 0.8f, 0.8f, 1};
+    Vec4 specular{0, 0, 0, 1}, emission{0, 0, 0, 1};
+    float shininess = 0.0f; ///< [0, 128]
+};
+
+struct Uniforms {
+    Mat4 modelView = IDENTITY;
+    Mat4 projection = IDENTITY;
+
+    // Lighting
+    std::array<LightParams, MAX_LIGHTS> lights{};
+    MaterialParams material{};
+    Vec4 lightModelAmbient{0.2f, 0.2f, 0.2f, 1.0f};
+    Vec4 color{1, 1, 1, 1};            ///< current colour when there is no colour stream
+    std::array<float, 3> normal{0, 0, 1}; ///< current normal when there is no normal stream
+
+    // Texturing, per unit
+    std::array<std::shared_ptr<const Texture>, MAX_TEXTURE_UNITS> textures{};
+    std::array<Mat4, MAX_TEXTURE_UNITS> textureMatrices{IDENTITY, IDENTITY, IDENTITY, IDENTITY};
+    std::array<Vec4, MAX_TEXTURE_UNITS> envColors{};
+
+    // Fog
+    Vec4 fogColor{0, 0, 0, 0};
+    float fogStart = 0.0f, fogEnd = 1.0f, fogDensity = 1.0f;
+
+    // Fragment operations
+    float alphaRef = 0.0f;             ///< clamped to [0, 1]
+    Vec4 blendColor{0, 0, 0, 0};
+    std::array<int, 4> scissor{0, 0, 0, 0}; ///< x, y, width, height; origin top-left
+};
+static_assert(MAX_TEXTURE_UNITS == 4, "update the textureMatrices initialiser");
+
+} // namespace tessera::rast

@@ -1,0 +1,41 @@
+// DrawState: everything the back end needs from one DrawCommand after draw()
+// has returned, copied into the frame arena (Scene) so that the caller's command
+// may die. Setup fills it once per draw; every set-up triangle of the draw points
+// at it; the fragment stage (GenericPipeline) reads it on the worker threads.
+// Trivially destructible by design: textures are held as raw pointers, kept alive
+// by the shared_ptr copies Scene holds until the next beginFrame().
+#pragma once
+
+#include <rasterizer/PipelineState.h>
+#include <rasterizer/Texture.h>
+
+#include <cstdint>
+#include <type_traits>
+
+namespace tessera::rast {
+
+struct DrawState {
+    PipelineState state;                        ///< copied verbatim
+
+    // --- Varyings: layout of the per-vertex floats a SetupTriangle carries -----
+    // -1 marks an attribute that is not interpolated for this draw.
+    int colorOffset = -1;                       ///< RGBA, smooth shading only
+    int texOffset[MAX_TEXTURE_UNITS] = {-1, -1, -1, -1}; ///< (s, t, q) per active unit
+    int fogOffset = -1;                         ///< |z_eye|, fog on only
+    int varyingCount = 0;                       ///< floats per vertex
+
+    // --- Fragment values (the "dynamic" part, GLES 1.1 §3.7–§4.1) -------------
+    const Texture* textures[MAX_TEXTURE_UNITS] = {}; ///< null: unit inactive
+    float envColor[MAX_TEXTURE_UNITS][4] = {};  ///< GL_TEXTURE_ENV_COLOR, clamped
+    float fogColor[4] = {};
+    float fogStart = 0.0f, fogEnd = 1.0f, fogDensity = 1.0f;
+    std::uint8_t alphaRef = 0;                  ///< alphaRef clamped and quantized (§4.1.4)
+    float blendColor[4] = {};                   ///< clamped to [0, 1]
+    bool depthTest = false;                     ///< state.depthTest && a depth plane exists
+    bool depthWrite = false;                    ///< state.depthWrite && a depth plane exists
+    int activeUnits = 0;                        ///< count of units with a texture
+};
+static_assert(std::is_trivially_destructible_v<DrawState>);
+static_assert(std::is_trivially_copyable_v<PipelineState>);
+
+} // namespace tessera::rast

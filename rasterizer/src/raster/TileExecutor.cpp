@@ -1,0 +1,71 @@
+// TileExecutor (see TileExecutor.h).
+#include "raster/TileExecutor.h"
+
+namespace tessera::rast {
+
+TileExecutor::TileExecutor(int threads) {
+    if (threads < 0) {
+        const unsigned hw = std::thread::hardware_concurrency();
+        threads = hw > 0 ? static_cast<int>(hw) : 1;
+    }
+    mThreads.reserve(static_cast<std::size_t>(threads));
+    for (int i = 0; i < threads; ++i) mThreads.emplace_back([this, i] { workerLoop(i); });
+}
+
+TileExecutor::~TileExecutor() {
+    {
+        std::lock_guard<std::mutex> lock(mMutex);
+        mStop = true;
+    }
+    mWake.notify_all();
+    for (std::thread& t : mThreads) t.join();
+}
+
+void TileExecutor::run(int taskCount, TaskFn fn, void* context) {
+    if (taskCount <= 0) return;
+    if (mThreads.empty()) {
+        for (int i = 0; i < taskCount; ++i) fn(context, i, 0);
+        return;
+    }
+    {
+        std::lock_guard<std::mutex> lock(mMutex);
+        mFn = fn;
+        mContext = context;
+        mTaskCount = taskCount;
+        mNextTask.store(0, std::memory_order_relaxed);
+        mBusy = static_cast<int>(mThreads.size());
+        ++mGeneration;
+    }
+    mWake.notify_all();
+    std::unique_lock<std::mutex> lock(mMutex);
+    mDone.wait(lock, [this] { return mBusy == 0; });
+}
+
+void TileExecutor::workerLoop(int index) {
+    std::uint64_t seen = 0;
+    for (;;) {
+        TaskFn fn;
+        void* context;
+        int count;
+        {
+            std::unique_lock<std::mutex> lock(mMutex);
+            mWake.wait(lock, [&] { return mStop || mGeneration != seen; });
+            if (mStop) return;
+            seen = mGeneration;
+            fn = mFn;
+            context = mContext;
+            count = mTaskCount;
+        }
+        // The mutex above orders the job fields and every write made by the
+        // submitting thread (bins, arena) before these reads.
+        for (int task = mNextTask.fetch_add(1, std::memory_order_relaxed); task < count;
+             task = mNextTask.fetch_add(1, std::memory_order_relaxed))
+            fn(context, task, index);
+        {
+            std::lock_guard<std::mutex> lock(mMutex);
+            if (--mBusy == 0) mDone.notify_one();
+        }
+    }
+}
+
+} // namespace tessera::rast

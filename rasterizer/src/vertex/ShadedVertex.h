@@ -1,0 +1,31 @@
+// ShadedVertex: one vertex after the vertex stage (transform, lighting, texture
+// matrices), in homogeneous clip space, as the Clipper and TriangleSetup see it.
+// Every attribute is a float in one flat array so the clipper can interpolate
+// them all with one loop (attributes are linear in clip space, GLES 1.1 §2.13.8).
+// Produced by VertexProcessor; consumed by Clipper and TriangleSetup.
+#pragma once
+
+#include <rasterizer/Limits.h>
+
+namespace tessera::rast {
+
+/// Attribute layout of ShadedVertex::attr.
+///
+/// | offset            | floats | meaning                                        |
+/// |-------------------|--------|------------------------------------------------|
+/// | ATTR_COLOR        | 4      | primary (front) colour RGBA, clamped to [0, 1]  |
+/// | ATTR_BACK_COLOR   | 4      | back colour (two-sided lighting only)          |
+/// | ATTR_TEX + 3·unit | 3      | (s, t, q) after the texture matrix             |
+/// | ATTR_FOG_Z        | 1      | eye-space distance |z_eye| for fog (§3.8)       |
+inline constexpr int ATTR_COLOR = 0;
+inline constexpr int ATTR_BACK_COLOR = 4;
+inline constexpr int ATTR_TEX = 8;
+inline constexpr int ATTR_FOG_Z = ATTR_TEX + 3 * MAX_TEXTURE_UNITS;
+inline constexpr int ATTR_COUNT = ATTR_FOG_Z + 1;
+
+struct ShadedVertex {
+    float clip[4];          ///< x, y, z, w in clip space
+    float attr[ATTR_COUNT]; ///< see the table above
+};
+
+} // namespace tessera::rast

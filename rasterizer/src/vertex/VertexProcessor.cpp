@@ -1,0 +1,142 @@
+// Vertex stage (see VertexProcessor.h). Matrices are GL column-major:
+// element (row r, column c) is m[4·c + r].
+#include "vertex/VertexProcessor.h"
+
+#include <cmath>
+
+namespace tessera::rast {
+
+namespace {
+
+void mulMat4(const Mat4& m, const float v[4], float out[4]) noexcept {
+    for (int r = 0; r < 4; ++r)
+        out[r] = m[static_cast<std::size_t>(r)] * v[0] + m[static_cast<std::size_t>(4 + r)] * v[1] +
+                 m[static_cast<std::size_t>(8 + r)] * v[2] + m[static_cast<std::size_t>(12 + r)] * v[3];
+}
+
+/// Reads up to 4 components of vertex i, filling GL's defaults (0, 0, 0, 1).
+void fetch(const VertexStream& s, int i, int maxComponents, float out[4]) noexcept {
+    out[0] = out[1] = out[2] = 0.0f;
+    out[3] = 1.0f;
+    const int n = s.components < maxComponents ? s.components : maxComponents;
+    const int stride = s.stride > 0 ? s.stride : s.components;
+    const float* p = s.data + static_cast<std::ptrdiff_t>(i) * stride;
+    for (int k = 0; k < n; ++k) out[k] = p[k];
+}
+
+/// The normal matrix: the inverse transpose of the model-view's upper 3×3
+/// (§2.12.1, "Normal Transformation"), as row-major n[r][c]. For a singular
+/// matrix the inverse does not exist; we use the cofactor matrix (adj^T, the
+/// inverse transpose times det), which keeps the limiting direction and stays
+/// finite. With GL_NORMALIZE on (the default) the difference vanishes.
+void normalMatrix(const Mat4& m, float n[3][3]) noexcept {
+    auto a = [&](int r, int c) { return m[static_cast<std::size_t>(4 * c + r)]; };
+    // Cofactors C_rc of the 3×3 block; (A^-1)^T = C / det.
+    n[0][0] = a(1, 1) * a(2, 2) - a(1, 2) * a(2, 1);
+    n[0][1] = a(1, 2) * a(2, 0) - a(1, 0) * a(2, 2);
+    n[0][2] = a(1, 0) * a(2, 1) - a(1, 1) * a(2, 0);
+    n[1][0] = a(0, 2) * a(2, 1) - a(0, 1) * a(2, 2);
+    n[1][1] = a(0, 0) * a(2, 2) - a(0, 2) * a(2, 0);
+    n[1][2] = a(0, 1) * a(2, 0) - a(0, 0) * a(2, 1);
+    n[2][0] = a(0, 1) * a(1, 2) - a(0, 2) * a(1, 1);
+    n[2][1] = a(0, 2) * a(1, 0) - a(0, 0) * a(1, 2);
+    n[2][2] = a(0, 0) * a(1, 1) - a(0, 1) * a(1, 0);
+    const float det = a(0, 0) * n[0][0] + a(0, 1) * n[0][1] + a(0, 2) * n[0][2];
+    if (det != 0.0f && std::isfinite(det)) {
+        const float inv = 1.0f / det;
+        for (int r = 0; r < 3; ++r)
+            for (int c = 0; c < 3; ++c) n[r][c] *= inv;
+    }
+}
+
+float clamp01(float v) noexcept { return v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f; }
+
+} // namespace
+
+const ShadedVertex* VertexProcessor::process(const DrawCommand& cmd,
+                                             const bool activeUnits[MAX_TEXTURE_UNITS]) {
+    const VertexInput& in = cmd.vertices;
+    const PipelineState& st = cmd.state;
+    const Uniforms& u = cmd.uniforms;
+    const int count = in.vertexCount > 0 ? in.vertexCount : 0;
+    mVertices.resize(static_cast<std::size_t>(count));
+
+    const bool lighting = st.lighting;
+    const bool twoSided = lighting && st.twoSidedLighting;
+    float nm[3][3] = {};
+    if (lighting) {
+        prepareLighting(st, u, mLighting);
+        normalMatrix(u.modelView, nm);
+    }
+    const float currentColor[4] = {u.color[0], u.color[1], u.color[2], u.color[3]};
+    const float currentNormal[4] = {u.normal[0], u.normal[1], u.normal[2], 0.0f};
+
+    for (int i = 0; i < count; ++i) {
+        ShadedVertex& v = mVertices[static_cast<std::size_t>(i)];
+        for (float& a : v.attr) a = 0.0f;
+
+        // Position: object → eye → clip (§2.10).
+        float obj[4], eye[4];
+        fetch(in.position, i, 4, obj);
+        mulMat4(u.modelView, obj, eye);
+        mulMat4(u.projection, eye, v.clip);
+
+        // Colour: the colour stream (missing alpha = 1) or the current colour.
+        float color[4];
+        if (in.color.data) {
+            fetch(in.color, i, 4, color);
+        } else {
+            for (int k = 0; k < 4; ++k) color[k] = currentColor[k];
+        }
+
+        if (lighting) {
+            float nObj[4];
+            if (in.normal.data) {
+                fetch(in.normal, i, 3, nObj);
+            } else {
+                for (int k = 0; k < 3; ++k) nObj[k] = currentNormal[k];
+            }
+            float n[3];
+            for (int r = 0; r < 3; ++r) n[r] = nm[r][0] * nObj[0] + nm[r][1] * nObj[1] + nm[r][2] * nObj[2];
+            if (st.normalize) {
+                const float len2 = n[0] * n[0] + n[1] * n[1] + n[2] * n[2];
+                // A zero normal stays zero (and a non-finite one becomes zero):
+                // never divide by zero, never produce NaN.
+                if (len2 > 0.0f && std::isfinite(len2)) {
+                    const float inv = 1.0f / std::sqrt(len2);
+                    for (float& c : n) c *= inv;
+                } else {
+                    n[0] = n[1] = n[2] = 0.0f;
+                }
+            }
+            lightVertex(mLighting, eye, n, color, v.attr + ATTR_COLOR,
+                        twoSided ? v.attr + ATTR_BACK_COLOR : nullptr);
+        } else {
+            for (int k = 0; k < 4; ++k) v.attr[ATTR_COLOR + k] = clamp01(color[k]);
+        }
+
+        // Texture coordinates (§2.10.2): texture matrix · (s, t, r, q).
+        for (int t = 0; t < MAX_TEXTURE_UNITS; ++t) {
+            if (!activeUnits[t]) continue;
+            float tc[4], out[4];
+            if (in.texCoords[static_cast<std::size_t>(t)].data) {
+                fetch(in.texCoords[static_cast<std::size_t>(t)], i, 4, tc);
+            } else {
+                tc[0] = tc[1] = tc[2] = 0.0f;
+                tc[3] = 1.0f;
+            }
+            mulMat4(u.textureMatrices[static_cast<std::size_t>(t)], tc, out);
+            v.attr[ATTR_TEX + 3 * t + 0] = out[0];
+            v.attr[ATTR_TEX + 3 * t + 1] = out[1];
+            v.attr[ATTR_TEX + 3 * t + 2] = out[3];
+        }
+
+        // Fog distance (§3.8): the eye-space |z| (GL allows this approximation of
+        // the Euclidean distance), from the homogeneous eye position.
+        const float ez = (eye[3] != 0.0f && eye[3] != 1.0f) ? eye[2] / eye[3] : eye[2];
+        v.attr[ATTR_FOG_Z] = std::fabs(ez);
+    }
+    return mVertices.data();
+}
+
+} // namespace tessera::rast

@@ -1,0 +1,16 @@
+# Rasterizer tests: public API only (tessera::rasterizer), no image I/O.
+add_executable(rasterizer_tests
+  TestHelpers.h
+  FillRuleTest.cpp
+  ThreadDeterminismTest.cpp
+  ClipTest.cpp
+  DepthTest.cpp
+  TextureTest.cpp
+  LightingTest.cpp
+  BlendTest.cpp
+  FogTest.cpp
+  PrimitiveTest.cpp
+)
+target_link_libraries(rasterizer_tests PRIVATE tessera::rasterizer tessera_test_main)
+tessera_set_warnings(rasterizer_tests)
+catch_discover_tests(rasterizer_tests TEST_PREFIX "rasterizer: ")
