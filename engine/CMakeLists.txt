@@ -1,0 +1,38 @@
+# tessera_engine: the M3G object model (one .cpp per class under src/scene) and
+# the frame compiler that turns a World into rasterizer draw calls (src/render).
+add_library(tessera_engine
+  src/detail/Error.cpp
+  src/scene/Object3D.cpp
+  src/scene/Transformable.cpp
+  src/scene/Node.cpp
+  src/scene/Group.cpp
+  src/scene/World.cpp
+  src/scene/Camera.cpp
+  src/scene/Light.cpp
+  src/scene/Background.cpp
+  src/scene/Image2D.cpp
+  src/scene/VertexArray.cpp
+  src/scene/VertexBuffer.cpp
+  src/scene/IndexBuffer.cpp
+  src/scene/TriangleStripArray.cpp
+  src/scene/Material.cpp
+  src/scene/CompositingMode.cpp
+  src/scene/Fog.cpp
+  src/scene/Texture2D.cpp
+  src/scene/Appearance.cpp
+  src/scene/Mesh.cpp
+  src/render/Graphics3D.cpp
+  src/render/RenderQueue.cpp
+  src/render/LightCollector.cpp
+  src/render/AppearanceCompiler.cpp
+  src/render/GeometryCache.cpp
+)
+add_library(tessera::engine ALIAS tessera_engine)
+target_include_directories(tessera_engine
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
+  PRIVATE src)
+# GLM is part of the engine's API; the rasterizer's headers appear in a few
+# engine headers (limits), so it is public too.
+target_link_libraries(tessera_engine PUBLIC tessera_rasterizer glm::glm)
+set_target_properties(tessera_engine PROPERTIES EXPORT_NAME engine)
+tessera_set_warnings(tessera_engine)

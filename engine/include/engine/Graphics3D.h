@@ -1,0 +1,63 @@
+// Graphics3D: binds a render target and renders Worlds into it (M3G 1.1).
+// Unlike M3G's singleton, any number of Graphics3D objects may exist, each with
+// its own rasterizer and worker threads. A frame:
+//
+//     tessera::Graphics3D g3d(threads);
+//     g3d.bindTarget(image);          // an RGBA or RGB Image2D
+//     g3d.render(world);              // background, then every visible submesh
+//     g3d.releaseTarget();            // image now holds the picture
+//
+// The depth buffer is owned by Graphics3D and kept between bindTarget calls of
+// the same size.
+#pragma once
+
+#include <engine/Image2D.h>
+#include <engine/World.h>
+
+#include <cstdint>
+#include <memory>
+
+namespace tessera {
+
+/// What the last render() did (from the frame compiler and the rasterizer).
+struct RenderStats {
+    std::uint64_t drawCalls = 0;
+    std::uint64_t trianglesSubmitted = 0;
+    std::uint64_t trianglesCulled = 0;
+    std::uint64_t trianglesClipped = 0;
+    std::uint64_t fragmentsShaded = 0;
+    std::uint64_t fragmentsWritten = 0;
+};
+
+class Graphics3D {
+public:
+    /// threads = 0 renders on the calling thread; negative uses every hardware thread.
+    explicit Graphics3D(int threads = -1);
+    ~Graphics3D();
+    Graphics3D(const Graphics3D&) = delete;
+    Graphics3D& operator=(const Graphics3D&) = delete;
+
+    /// Expects a mutable RGBA or RGB image and no target already bound. The viewport
+    /// becomes the whole image.
+    void bindTarget(Image2D& target, bool depthBuffer = true);
+    void releaseTarget();
+    Image2D* getTarget() const noexcept;
+
+    /// Expects width, height > 0. Origin at the top-left of the target.
+    void setViewport(int x, int y, int width, int height);
+    /// Expects both in [0, 1].
+    void setDepthRange(float near, float far);
+
+    /// Renders `world` from its active camera. Throws IllegalState when no target is
+    /// bound or the world has no active camera in it.
+    void render(World& world);
+
+    const RenderStats& getStats() const noexcept;
+    int getThreadCount() const noexcept;
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+} // namespace tessera

@@ -1,0 +1,25 @@
+// World: the root Group of a scene, with the active camera and a background.
+#pragma once
+
+#include <engine/Background.h>
+#include <engine/Camera.h>
+#include <engine/Group.h>
+
+namespace tessera {
+
+class World : public Group {
+public:
+    /// The camera must be in this world when rendering (checked by Graphics3D::render).
+    void setActiveCamera(Camera* camera) { activeCamera_ = camera; touch(); }
+    Camera* getActiveCamera() const noexcept { return activeCamera_; }
+    void setBackground(Ref<Background> bg) { background_ = std::move(bg); touch(); }
+    const Ref<Background>& getBackground() const noexcept { return background_; }
+
+    std::vector<Object3D*> getReferences() const override;
+
+private:
+    Camera* activeCamera_ = nullptr; // owned by the tree, not by the world directly
+    Ref<Background> background_;
+};
+
+} // namespace tessera

@@ -1,0 +1,165 @@
+// AppearanceCompiler: see AppearanceCompiler.h.
+#include "render/AppearanceCompiler.h"
+
+namespace tessera::render {
+namespace {
+
+using rast::BlendFactor;
+
+rast::Vec4 vec4(const glm::vec4& v) { return {v.r, v.g, v.b, v.a}; }
+
+// M3G 1.1 CompositingMode blending presets as GLES blend functions (as Nokia's
+// core maps them; ADD and ALPHA_PREMULTIPLIED are M3G 2.0's).
+void applyBlending(CompositingMode::Blending b, rast::BlendState& s) {
+    auto set = [&](BlendFactor src, BlendFactor dst) {
+        s.enabled = true;
+        s.srcColor = s.srcAlpha = src;
+        s.dstColor = s.dstAlpha = dst;
+    };
+    switch (b) {
+    case CompositingMode::REPLACE: s = {}; break;
+    case CompositingMode::ALPHA: set(BlendFactor::SrcAlpha, BlendFactor::OneMinusSrcAlpha); break;
+    case CompositingMode::ALPHA_ADD: set(BlendFactor::SrcAlpha, BlendFactor::One); break;
+    case CompositingMode::MODULATE: set(BlendFactor::DstColor, BlendFactor::Zero); break;
+    case CompositingMode::MODULATE_X2: set(BlendFactor::DstColor, BlendFactor::SrcColor); break;
+    case CompositingMode::ADD: set(BlendFactor::One, BlendFactor::One); break;
+    case CompositingMode::ALPHA_PREMULTIPLIED: set(BlendFactor::One, BlendFactor::OneMinusSrcAlpha); break;
+    }
+}
+
+rast::TexFilter filter(Texture2D::Filter f) {
+    switch (f) {
+    case Texture2D::FILTER_NEAREST: return rast::TexFilter::Nearest;
+    case Texture2D::FILTER_LINEAR: return rast::TexFilter::Linear;
+    case Texture2D::FILTER_NEAREST_MIPMAP_NEAREST: return rast::TexFilter::NearestMipmapNearest;
+    case Texture2D::FILTER_LINEAR_MIPMAP_NEAREST: return rast::TexFilter::LinearMipmapNearest;
+    case Texture2D::FILTER_NEAREST_MIPMAP_LINEAR: return rast::TexFilter::NearestMipmapLinear;
+    case Texture2D::FILTER_LINEAR_MIPMAP_LINEAR: return rast::TexFilter::LinearMipmapLinear;
+    case Texture2D::FILTER_BASE_LEVEL: break;
+    }
+    return rast::TexFilter::Linear;
+}
+
+bool usesMipmaps(rast::TexFilter f) { return f != rast::TexFilter::Nearest && f != rast::TexFilter::Linear; }
+
+rast::TexWrap wrap(Texture2D::Wrap w) {
+    switch (w) {
+    case Texture2D::WRAP_CLAMP: return rast::TexWrap::ClampToEdge;
+    case Texture2D::WRAP_REPEAT: return rast::TexWrap::Repeat;
+    case Texture2D::WRAP_MIRROR: return rast::TexWrap::MirroredRepeat;
+    }
+    return rast::TexWrap::Repeat;
+}
+
+rast::TexEnvMode envMode(Texture2D::Function f) {
+    switch (f) {
+    case Texture2D::FUNC_ADD: return rast::TexEnvMode::Add;
+    case Texture2D::FUNC_BLEND: return rast::TexEnvMode::Blend;
+    case Texture2D::FUNC_DECAL: return rast::TexEnvMode::Decal;
+    case Texture2D::FUNC_MODULATE: return rast::TexEnvMode::Modulate;
+    case Texture2D::FUNC_REPLACE: return rast::TexEnvMode::Replace;
+    }
+    return rast::TexEnvMode::Modulate;
+}
+
+rast::Mat4 mat4(const glm::mat4& m) {
+    rast::Mat4 r{};
+    for (int c = 0; c < 4; ++c)
+        for (int row = 0; row < 4; ++row) r[static_cast<std::size_t>(c * 4 + row)] = m[c][row];
+    return r;
+}
+
+} // namespace
+
+CompiledAppearance compileAppearance(const Appearance& app, const std::vector<const CollectedLight*>& lights,
+                                     GeometryCache& geometry) {
+    CompiledAppearance out;
+    rast::PipelineState& s = out.state;
+    rast::Uniforms& u = out.uniforms;
+
+    // PolygonMode (null: M3G's defaults, which PolygonMode's own defaults are).
+    static const PolygonMode defaultPolygon;
+    const PolygonMode& pm = app.getPolygonMode() ? *app.getPolygonMode() : defaultPolygon;
+    switch (pm.getCulling()) {
+    case PolygonMode::CULL_BACK: s.cull = rast::CullMode::Back; break;
+    case PolygonMode::CULL_FRONT: s.cull = rast::CullMode::Front; break;
+    case PolygonMode::CULL_NONE: s.cull = rast::CullMode::None; break;
+    }
+    s.frontFace = pm.getWinding() == PolygonMode::WINDING_CW ? rast::FrontFace::CW : rast::FrontFace::CCW;
+    s.shadeModel = pm.getShading() == PolygonMode::SHADE_FLAT ? rast::ShadeModel::Flat : rast::ShadeModel::Smooth;
+    s.perspectiveCorrection = pm.isPerspectiveCorrectionEnabled();
+
+    // Material: lighting on, with the M3G light set. M3G has no global ambient
+    // (its AMBIENT lights carry it), so the light model ambient is zero.
+    if (const auto& m = app.getMaterial()) {
+        s.lighting = true;
+        s.twoSidedLighting = pm.isTwoSidedLightingEnabled();
+        s.localViewer = pm.isLocalCameraLightingEnabled();
+        s.colorMaterial = m->isVertexColorTrackingEnabled();
+        u.material.ambient = vec4(m->getColor(Material::AMBIENT));
+        u.material.diffuse = vec4(m->getColor(Material::DIFFUSE));
+        u.material.emission = vec4(m->getColor(Material::EMISSIVE));
+        u.material.specular = vec4(m->getColor(Material::SPECULAR));
+        u.material.shininess = m->getShininess();
+        u.lightModelAmbient = {0, 0, 0, 1};
+        s.lightCount = 0;
+        for (const CollectedLight* l : lights) {
+            if (s.lightCount == rast::MAX_LIGHTS) break;
+            u.lights[static_cast<std::size_t>(s.lightCount++)] = l->params;
+        }
+    }
+
+    // Texture units.
+    for (int unit = 0; unit < Appearance::MAX_TEXTURE_UNITS; ++unit) {
+        const auto& t = app.getTexture(unit);
+        const auto i = static_cast<std::size_t>(unit);
+        out.coordSet[i] = unit;
+        if (!t) continue;
+        rast::TextureUnitState& ts = s.textureUnits[i];
+        ts.enabled = true;
+        ts.envMode = envMode(t->getBlending());
+        ts.minFilter = filter(t->getMinFilter());
+        ts.magFilter = filter(t->getMagFilter());
+        ts.wrapS = wrap(t->getWrappingS());
+        ts.wrapT = wrap(t->getWrappingT());
+        u.textures[i] = geometry.texture(*t->getImage(), usesMipmaps(ts.minFilter));
+        u.textureMatrices[i] = mat4(t->getCompositeTransform());
+        u.envColors[i] = vec4(t->getBlendColor());
+        if (t->getCoordinateSet() >= 0) out.coordSet[i] = t->getCoordinateSet();
+    }
+
+    // Fog (GLES 1.1 §3.8).
+    if (const auto& f = app.getFog()) {
+        switch (f->getMode()) {
+        case Fog::LINEAR: s.fog = rast::FogMode::Linear; break;
+        case Fog::EXPONENTIAL: s.fog = rast::FogMode::Exp; break;
+        case Fog::EXPONENTIAL_SQUARED: s.fog = rast::FogMode::Exp2; break;
+        }
+        u.fogColor = {f->getColor().r, f->getColor().g, f->getColor().b, 1.0f};
+        u.fogStart = f->getNearDistance();
+        u.fogEnd = f->getFarDistance();
+        u.fogDensity = f->getDensity();
+    }
+
+    // CompositingMode (null: M3G's defaults).
+    static const CompositingMode defaultCompositing;
+    const CompositingMode& cm = app.getCompositingMode() ? *app.getCompositingMode() : defaultCompositing;
+    applyBlending(cm.getBlending(), s.blend);
+    // M3G's alpha threshold passes alpha ≥ threshold (GEQUAL); 0 passes everything.
+    if (cm.getAlphaThreshold() > 0.0f) {
+        s.alphaFunc = rast::CompareFunc::GEqual;
+        u.alphaRef = cm.getAlphaThreshold();
+    }
+    s.depthTest = cm.isDepthTestEnabled();
+    static_assert(CompositingMode::ALWAYS - CompositingMode::NEVER == int(rast::CompareFunc::Always),
+                  "CompositingMode::DepthFunc must list the functions in rast::CompareFunc order");
+    s.depthFunc = static_cast<rast::CompareFunc>(cm.getDepthFunc() - CompositingMode::NEVER);
+    s.depthWrite = cm.isDepthWriteEnabled();
+    s.depthOffsetFactor = cm.getDepthOffsetFactor();
+    s.depthOffsetUnits = cm.getDepthOffsetUnits();
+    const bool rgb = cm.isColorWriteEnabled(), a = cm.isAlphaWriteEnabled();
+    s.colorWriteMask = {rgb, rgb, rgb, a};
+    return out;
+}
+
+} // namespace tessera::render
