@@ -1,0 +1,25 @@
+# tessera_loaders: glTF 2.0 through tinygltf (Debian's shared library), images
+# through OpenImageIO. The only library that links either (Debian's OpenImageIO
+# package needs cmake/TesseraFixOpenImageIO.cmake, applied at the top level).
+
+add_library(tessera_loaders
+  src/ImportError.cpp
+  src/Diagnostics.cpp
+  src/image/OiioImageIO.cpp
+  src/gltf/GltfImporter.cpp
+  src/gltf/GltfParse.cpp
+  src/gltf/GltfValidate.cpp
+  src/gltf/AccessorReader.cpp
+  src/gltf/SceneBuilder.cpp
+  src/gltf/MaterialMapping.cpp
+  src/gltf/UriResolver.cpp
+)
+add_library(tessera::loaders ALIAS tessera_loaders)
+target_include_directories(tessera_loaders
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
+  PRIVATE src)
+target_link_libraries(tessera_loaders PUBLIC tessera_engine
+  PRIVATE TinyGLTF::TinyGLTF OpenImageIO::OpenImageIO)
+# nlohmann::json (header-only, /usr/include) is used for the validation pass.
+set_target_properties(tessera_loaders PROPERTIES EXPORT_NAME loaders)
+tessera_set_warnings(tessera_loaders)

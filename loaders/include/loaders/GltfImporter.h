@@ -1,0 +1,58 @@
+// The glTF 2.0 importer: .gltf and .glb files → a tessera::World, following
+// ../shared/GLTF-MAPPING.md (docs/gltf.md) exactly. Parsing is tinygltf's; images
+// are decoded by OpenImageIO; every buffer, image and accessor is checked against
+// the data before anything is allocated; external files are read only from the
+// asset's own folder unless ImportOptions says otherwise.
+//
+//     auto scene = tessera::loaders::importGltf("scene.gltf");
+//     g3d.render(*scene.world);
+//
+// On failure it throws ImportError, whose message names the file, the JSON path
+// and the problem; it never crashes on bad input.
+#pragma once
+
+#include <loaders/Diagnostics.h>
+#include <loaders/ImageIO.h>
+#include <loaders/ImportError.h>
+
+#include <engine/Camera.h>
+#include <engine/Light.h>
+#include <engine/World.h>
+
+#include <cstdint>
+#include <filesystem>
+#include <vector>
+
+namespace tessera::loaders {
+
+struct ImportOptions {
+    /// glTF scene to import; -1 = the file's `scene`, else scene 0.
+    int scene = -1;
+    /// Aspect ratio (width / height) of the viewport the scene will be rendered to:
+    /// the default camera of GLTF-MAPPING.md depends on it.
+    float viewportAspect = 1.0f;
+    /// Allow URIs that leave the asset's folder (absolute paths, "..").
+    bool allowOutsideAssetFolder = false;
+    ImageLimits imageLimits{};
+    std::int64_t maxFileBytes = 1LL << 30;     ///< any one file (glTF, buffer, image)
+    std::int64_t maxTotalBytes = 4LL << 30;    ///< all buffers and images together
+    std::int64_t maxVertices = 1LL << 24;      ///< per accessor
+    int maxNodeDepth = 1024;                   ///< deeper hierarchies are refused
+};
+
+struct ImportResult {
+    Ref<World> world;
+    /// Camera nodes in traversal order (GLTF-MAPPING.md §1); includes the default
+    /// camera when the file has none. world->getActiveCamera() is one of them.
+    std::vector<Camera*> cameras;
+    bool defaultCamera = false;  ///< the camera was made from the scene's bounds
+    bool defaultLight = false;   ///< the headlight was added
+    /// The headlight (when defaultLight): a sibling of the active camera with an
+    /// identity transform. To follow another camera, move it to that camera's parent.
+    Light* headlight = nullptr;
+    Diagnostics diagnostics;
+};
+
+ImportResult importGltf(const std::filesystem::path& file, const ImportOptions& options = {});
+
+} // namespace tessera::loaders
