@@ -1,6 +1,8 @@
 // AppearanceCompiler: M3G components → GLES pipeline state.
 #include "render/AppearanceCompiler.h"
 
+#include <engine/World.h>
+
 #include <catch2/catch.hpp>
 
 using namespace tessera;
@@ -119,4 +121,36 @@ TEST_CASE("AppearanceCompiler: material and texture unit", "[engine][appearance]
     REQUIRE(c.uniforms.textureMatrices[0][12] == 0.5f); // translation in column 3
     REQUIRE(c.uniforms.textures[0]->format() == rast::TextureFormat::Luminance);
     REQUIRE(c.uniforms.textures[0]->levelCount() == 1); // NEAREST: no mipmaps needed
+}
+
+TEST_CASE("AppearanceCompiler: AMBIENT lights sum into the light-model ambient", "[engine][appearance]") {
+    // Nine directional lights and two ambient ones, the ambient ones last (as the
+    // glTF importer adds its implicit ambient): the first 8 directional lights take
+    // the GL slots, the ambient ones are still applied.
+    World world;
+    for (int i = 0; i < 9; ++i) world.addChild(std::make_shared<Light>());
+    for (float a : {0.2f, 0.1f}) {
+        auto l = std::make_shared<Light>();
+        l->setMode(Light::AMBIENT);
+        l->setColor(glm::vec3(a));
+        l->setIntensity(2.0f);
+        world.addChild(l);
+    }
+    const auto collected = render::collectLights(world, glm::mat4(1.0f));
+    REQUIRE(collected.size() == 10);
+    std::vector<const render::CollectedLight*> lights;
+    for (const auto& l : collected) lights.push_back(&l);
+
+    Appearance a;
+    a.setMaterial(std::make_shared<Material>());
+    render::GeometryCache cache;
+    const auto c = render::compileAppearance(a, lights, cache);
+    REQUIRE(c.state.lightCount == 8);
+    REQUIRE(c.uniforms.lightModelAmbient[0] == Approx(0.6f));
+    REQUIRE(c.uniforms.lightModelAmbient[1] == Approx(0.6f));
+    REQUIRE(c.uniforms.lightModelAmbient[2] == Approx(0.6f));
+    // A directional light shines along its −Z: GL's position points back at it.
+    REQUIRE(c.uniforms.lights[0].position == rast::Vec4{0, 0, 1, 0});
+    REQUIRE(c.uniforms.lights[0].ambient == rast::Vec4{0, 0, 0, 1});
+    REQUIRE(c.uniforms.lights[0].diffuse == rast::Vec4{1, 1, 1, 1});
 }

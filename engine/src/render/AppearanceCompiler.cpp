@@ -89,8 +89,9 @@ CompiledAppearance compileAppearance(const Appearance& app, const std::vector<co
     s.shadeModel = pm.getShading() == PolygonMode::SHADE_FLAT ? rast::ShadeModel::Flat : rast::ShadeModel::Smooth;
     s.perspectiveCorrection = pm.isPerspectiveCorrectionEnabled();
 
-    // Material: lighting on, with the M3G light set. M3G has no global ambient
-    // (its AMBIENT lights carry it), so the light model ambient is zero.
+    // Material: lighting on, with the M3G light set. M3G has no global ambient of
+    // its own: the light-model ambient is the sum of the AMBIENT lights in scope
+    // (see LightCollector.h), the other lights take GL light slots.
     if (const auto& m = app.getMaterial()) {
         s.lighting = true;
         s.twoSidedLighting = pm.isTwoSidedLightingEnabled();
@@ -104,8 +105,12 @@ CompiledAppearance compileAppearance(const Appearance& app, const std::vector<co
         u.lightModelAmbient = {0, 0, 0, 1};
         s.lightCount = 0;
         for (const CollectedLight* l : lights) {
-            if (s.lightCount == rast::MAX_LIGHTS) break;
-            u.lights[static_cast<std::size_t>(s.lightCount++)] = l->params;
+            if (l->ambient) {
+                for (int k = 0; k < 3; ++k)
+                    u.lightModelAmbient[static_cast<std::size_t>(k)] += l->params.ambient[static_cast<std::size_t>(k)];
+            } else if (s.lightCount < rast::MAX_LIGHTS) {
+                u.lights[static_cast<std::size_t>(s.lightCount++)] = l->params;
+            }
         }
     }
 

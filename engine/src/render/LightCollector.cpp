@@ -45,22 +45,26 @@ rast::LightParams toParams(const Light& l, const glm::mat4& toEye) {
 }
 
 void visit(const Node& node, const glm::mat4& parentToWorld, const glm::mat4& view,
-           std::vector<CollectedLight>& out) {
+           std::vector<CollectedLight>& out, int& slots) {
     if (!node.isRenderingEnabled()) return; // switches off every light below it
     const glm::mat4 toWorld = parentToWorld * node.getCompositeTransform();
     if (const auto* light = dynamic_cast<const Light*>(&node)) {
-        if (out.size() < static_cast<std::size_t>(rast::MAX_LIGHTS))
-            out.push_back({light, light->getScope(), toParams(*light, view * toWorld)});
+        const bool ambient = light->getMode() == Light::AMBIENT;
+        if (ambient || slots < rast::MAX_LIGHTS) {
+            out.push_back({light, light->getScope(), ambient, toParams(*light, view * toWorld)});
+            if (!ambient) ++slots;
+        }
     }
     if (const auto* group = dynamic_cast<const Group*>(&node))
-        for (const auto& child : group->children()) visit(*child, toWorld, view, out);
+        for (const auto& child : group->children()) visit(*child, toWorld, view, out, slots);
 }
 
 } // namespace
 
 std::vector<CollectedLight> collectLights(const World& world, const glm::mat4& view) {
     std::vector<CollectedLight> out;
-    visit(world, glm::mat4(1.0f), view, out);
+    int slots = 0;
+    visit(world, glm::mat4(1.0f), view, out, slots);
     return out;
 }
 
