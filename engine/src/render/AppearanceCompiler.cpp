@@ -1,12 +1,12 @@
 // AppearanceCompiler: see AppearanceCompiler.h.
 #include "render/AppearanceCompiler.h"
 
+#include "render/RastConvert.h"
+
 namespace tessera::render {
 namespace {
 
 using rast::BlendFactor;
-
-rast::Vec4 vec4(const glm::vec4& v) { return {v.r, v.g, v.b, v.a}; }
 
 // M3G 1.1 CompositingMode blending presets as GLES blend functions (as Nokia's
 // core maps them; ADD and ALPHA_PREMULTIPLIED are M3G 2.0's).
@@ -62,13 +62,6 @@ rast::TexEnvMode envMode(Texture2D::Function f) {
     return rast::TexEnvMode::Modulate;
 }
 
-rast::Mat4 mat4(const glm::mat4& m) {
-    rast::Mat4 r{};
-    for (int c = 0; c < 4; ++c)
-        for (int row = 0; row < 4; ++row) r[static_cast<std::size_t>(c * 4 + row)] = m[c][row];
-    return r;
-}
-
 } // namespace
 
 CompiledAppearance compileAppearance(const Appearance& app, const std::vector<const CollectedLight*>& lights,
@@ -97,10 +90,10 @@ CompiledAppearance compileAppearance(const Appearance& app, const std::vector<co
         s.twoSidedLighting = pm.isTwoSidedLightingEnabled();
         s.localViewer = pm.isLocalCameraLightingEnabled();
         s.colorMaterial = m->isVertexColorTrackingEnabled();
-        u.material.ambient = vec4(m->getColor(Material::AMBIENT));
-        u.material.diffuse = vec4(m->getColor(Material::DIFFUSE));
-        u.material.emission = vec4(m->getColor(Material::EMISSIVE));
-        u.material.specular = vec4(m->getColor(Material::SPECULAR));
+        u.material.ambient = toRast(m->getColor(Material::AMBIENT));
+        u.material.diffuse = toRast(m->getColor(Material::DIFFUSE));
+        u.material.emission = toRast(m->getColor(Material::EMISSIVE));
+        u.material.specular = toRast(m->getColor(Material::SPECULAR));
         u.material.shininess = m->getShininess();
         u.lightModelAmbient = {0, 0, 0, 1};
         s.lightCount = 0;
@@ -128,8 +121,8 @@ CompiledAppearance compileAppearance(const Appearance& app, const std::vector<co
         ts.wrapS = wrap(t->getWrappingS());
         ts.wrapT = wrap(t->getWrappingT());
         u.textures[i] = geometry.texture(*t->getImage(), usesMipmaps(ts.minFilter));
-        u.textureMatrices[i] = mat4(t->getCompositeTransform());
-        u.envColors[i] = vec4(t->getBlendColor());
+        u.textureMatrices[i] = toRast(t->getCompositeTransform());
+        u.envColors[i] = toRast(t->getBlendColor());
         if (t->getCoordinateSet() >= 0) out.coordSet[i] = t->getCoordinateSet();
     }
 

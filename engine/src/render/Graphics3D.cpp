@@ -7,6 +7,7 @@
 #include "render/AppearanceCompiler.h"
 #include "render/GeometryCache.h"
 #include "render/LightCollector.h"
+#include "render/RastConvert.h"
 #include "render/RenderQueue.h"
 
 #include <engine/Mesh.h>
@@ -38,14 +39,7 @@ struct Graphics3D::Impl {
                   const glm::mat4& projection);
 };
 
-namespace {
-rast::Mat4 toRast(const glm::mat4& m) {
-    rast::Mat4 r{};
-    for (int c = 0; c < 4; ++c)
-        for (int row = 0; row < 4; ++row) r[static_cast<std::size_t>(c * 4 + row)] = m[c][row];
-    return r;
-}
-} // namespace
+using render::toRast;
 
 Graphics3D::Graphics3D(int threads) : impl_(std::make_unique<Impl>(threads)) {}
 Graphics3D::~Graphics3D() = default;
