@@ -6,6 +6,7 @@
 #include <rasterizer/Rasterizer.h>
 
 #include "bin/Scene.h"
+#include "detail/FloatMode.h"
 #include "fragment/stages/ColorConvert.h"
 #include "raster/TileExecutor.h"
 #include "raster/TileRasterizer.h"
@@ -239,7 +240,10 @@ void Rasterizer::clear(const ClearParams& params) {
     d.scene.binClear(cmd);
 }
 
-void Rasterizer::draw(const DrawCommand& command) { impl_->draw(command); }
+void Rasterizer::draw(const DrawCommand& command) {
+    const ScopedFlushDenormals ftz; // vertex processing and setup; the caller's mode is restored
+    impl_->draw(command);
+}
 
 void Rasterizer::finish() {
     Impl& d = *impl_;

@@ -1,6 +1,8 @@
 // TileExecutor (see TileExecutor.h).
 #include "raster/TileExecutor.h"
 
+#include "detail/FloatMode.h"
+
 namespace tessera::rast {
 
 TileExecutor::TileExecutor(int threads) {
@@ -24,6 +26,7 @@ TileExecutor::~TileExecutor() {
 void TileExecutor::run(int taskCount, TaskFn fn, void* context) {
     if (taskCount <= 0) return;
     if (mThreads.empty()) {
+        const ScopedFlushDenormals ftz; // restored before returning to the caller
         for (int i = 0; i < taskCount; ++i) fn(context, i, 0);
         return;
     }
@@ -58,6 +61,7 @@ void TileExecutor::workerLoop(int index) {
         }
         // The mutex above orders the job fields and every write made by the
         // submitting thread (bins, arena) before these reads.
+        const ScopedFlushDenormals ftz;
         for (int task = mNextTask.fetch_add(1, std::memory_order_relaxed); task < count;
              task = mNextTask.fetch_add(1, std::memory_order_relaxed))
             fn(context, task, index);

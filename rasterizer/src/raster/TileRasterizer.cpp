@@ -1,6 +1,8 @@
 // Tile rendering (see TileRasterizer.h).
 #include "raster/TileRasterizer.h"
 
+#include "raster/TriangleTraversal.h"
+
 #include <algorithm>
 
 namespace tessera::rast {
@@ -28,33 +30,21 @@ void rasterizeTriangle(const SetupTriangle& tri, const PixelRect& tileRect, cons
                        FragmentCounters& counters) noexcept {
     const PixelRect r = intersect(tri.bounds, tileRect);
     if (r.empty()) return;
-    const EdgeFunction& e0 = tri.edge[0];
-    const EdgeFunction& e1 = tri.edge[1];
-    const EdgeFunction& e2 = tri.edge[2];
-
-    // Quads start on even coordinates (tiles are 64-aligned, so a quad never
-    // straddles two tiles); pixels of the quad outside r are masked out, which
-    // also applies the scissor and the target's right/bottom edge.
-    const int qx0 = r.x0 & ~1, qy0 = r.y0 & ~1;
-    for (int y = qy0; y <= r.y1; y += 2) {
-        // E at the quad origin, stepped along the row (exact integer steps).
-        std::int64_t row0 = e0.at(qx0, y), row1 = e1.at(qx0, y), row2 = e2.at(qx0, y);
-        const bool rowIn0 = y >= r.y0, rowIn1 = y + 1 <= r.y1;
-        for (int x = qx0; x <= r.x1; x += 2, row0 += 2 * e0.a, row1 += 2 * e1.a, row2 += 2 * e2.a) {
-            std::int64_t e[4][3];
-            e[0][0] = row0;               e[0][1] = row1;               e[0][2] = row2;
-            e[1][0] = row0 + e0.a;        e[1][1] = row1 + e1.a;        e[1][2] = row2 + e2.a;
-            e[2][0] = row0 + e0.b;        e[2][1] = row1 + e1.b;        e[2][2] = row2 + e2.b;
-            e[3][0] = row0 + e0.a + e0.b; e[3][1] = row1 + e1.a + e1.b; e[3][2] = row2 + e2.a + e2.b;
-            const bool colIn0 = x >= r.x0, colIn1 = x + 1 <= r.x1;
-            const bool inRect[4] = {rowIn0 && colIn0, rowIn0 && colIn1, rowIn1 && colIn0, rowIn1 && colIn1};
-            unsigned mask = 0;
-            for (int p = 0; p < 4; ++p)
-                if (inRect[p] && e0.covers(e[p][0]) && e1.covers(e[p][1]) && e2.covers(e[p][2]))
-                    mask |= 1u << p;
-            if (mask) shadeQuadGeneric(tri, target, x, y, e, mask, counters);
+    // Coverage comes from the hierarchical traversal (TriangleTraversal.h); the
+    // fragment stage gets the exact int64 edge values of the quad's four pixels
+    // as its barycentrics, so shading does not depend on how coverage was found.
+    const EdgeFunction(&edge)[3] = tri.edge;
+    traverseTriangle(edge, edgesFitInt32(edge), r, [&](int x, int y, unsigned mask) {
+        std::int64_t e[4][3];
+        for (int k = 0; k < 3; ++k) {
+            const std::int64_t v = edge[k].at(x, y);
+            e[0][k] = v;
+            e[1][k] = v + edge[k].a;
+            e[2][k] = v + edge[k].b;
+            e[3][k] = v + edge[k].a + edge[k].b;
         }
-    }
+        shadeQuadGeneric(tri, target, x, y, e, mask, counters);
+    });
 }
 
 } // namespace
