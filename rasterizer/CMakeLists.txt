@@ -12,6 +12,8 @@ add_library(tessera_rasterizer
   src/raster/TileExecutor.cpp
   src/raster/TileRasterizer.cpp
   src/fragment/GenericPipeline.cpp
+  src/format/DepthStencil.cpp
+  src/primitive/PointLineSetup.cpp
 )
 add_library(tessera::rasterizer ALIAS tessera_rasterizer)
 target_include_directories(tessera_rasterizer

@@ -13,6 +13,7 @@
 #include "setup/TriangleSetup.h"
 #include "vertex/Clipper.h"
 #include "vertex/VertexProcessor.h"
+#include "primitive/PointLineSetup.h"
 
 #include <cmath>
 #include <stdexcept>
@@ -96,6 +97,12 @@ DrawState* Rasterizer::Impl::makeDrawState(const DrawCommand& cmd) {
     const bool hasDepth = surfaces.depth.values != nullptr;
     ds->depthTest = hasDepth && st.depthTest;
     ds->depthWrite = hasDepth && st.depthWrite;
+    ds->depthFormat = surfaces.depth.format;
+    // User clip planes (§2.11), eye space, only the enabled ones.
+    ds->clipPlanes.mask = st.clipPlaneMask & ((1u << MAX_CLIP_PLANES) - 1);
+    for (int i = 0; i < MAX_CLIP_PLANES; ++i)
+        for (int k = 0; k < 4; ++k)
+            ds->clipPlanes.plane[i][k] = u.clipPlanes[static_cast<std::size_t>(i)][static_cast<std::size_t>(k)];
     return ds;
 }
 
@@ -120,7 +127,7 @@ void Rasterizer::Impl::drawTriangle(const DrawState& ds, const PixelRect& clipRe
 
     ShadedVertex poly[MAX_CLIP_VERTICES];
     int count = 0;
-    const ClipResult clip = clipTriangle(a, b, c, transform.guardX, transform.guardY, poly, count);
+    const ClipResult clip = clipTriangle(a, b, c, transform.guardX, transform.guardY, poly, count, &ds.clipPlanes);
     int entries = 0;
     if (clip == ClipResult::Inside) {
         if (const SetupTriangle* t = setupTriangle(transform, clipRect, ds, a, b, c, provoking, scene.arena()))
@@ -144,7 +151,8 @@ void Rasterizer::Impl::draw(const DrawCommand& cmd) {
     ++stats.drawCalls;
     const int vertexCount = cmd.vertices.vertexCount;
     const int n = cmd.indexCount > 0 ? cmd.indexCount : 0;
-    if (!inFrame || !cmd.vertices.position.data || vertexCount <= 0 || n < 3) return;
+    const int minIndices = cmd.primitive == Primitive::Points ? 1 : (isPointOrLine(cmd.primitive) ? 2 : 3);
+    if (!inFrame || !cmd.vertices.position.data || vertexCount <= 0 || n < minIndices) return;
 
     DrawState* ds = makeDrawState(cmd);
     bool active[MAX_TEXTURE_UNITS];
@@ -156,6 +164,10 @@ void Rasterizer::Impl::draw(const DrawCommand& cmd) {
     const PixelRect clipRect = intersect(
         scissorRect(cmd.state.scissorTest, cmd.uniforms.scissor.data(), surfaces.width, surfaces.height),
         viewportRect);
+    if (isPointOrLine(cmd.primitive)) { // primitive/PointLineSetup.h
+        drawPointsAndLines(cmd, *ds, verts, transform, clipRect, scene, stats);
+        return;
+    }
 
     auto index = [&](int i) -> std::uint32_t {
         return cmd.indices ? cmd.indices[i] : static_cast<std::uint32_t>(i);
@@ -226,7 +238,7 @@ void Rasterizer::setViewport(const Viewport& viewport) {
 
 void Rasterizer::clear(const ClearParams& params) {
     Impl& d = *impl_;
-    if (!d.inFrame || (!params.color && !params.depth)) return;
+    if (!d.inFrame || (!params.color && !params.depth && !params.stencil)) return;
     ClearCommand* cmd = d.scene.arena().make<ClearCommand>();
     cmd->rect = scissorRect(params.scissorTest, params.scissor.data(), d.surfaces.width, d.surfaces.height);
     cmd->color = params.color;
@@ -237,6 +249,8 @@ void Rasterizer::clear(const ClearParams& params) {
     }
     const float z = params.depthValue;
     cmd->depthValue = z > 0.0f ? (z < 1.0f ? z : 1.0f) : 0.0f; // glClearDepthf clamps
+    cmd->stencil = params.stencil;
+    cmd->stencilValue = params.stencilValue;
     d.scene.binClear(cmd);
 }
 

@@ -10,7 +10,11 @@ add_executable(rasterizer_tests
   BlendTest.cpp
   FogTest.cpp
   PrimitiveTest.cpp
+  PointTest.cpp
+  LineTest.cpp
+  ClipPlaneTest.cpp
+  DepthFormatTest.cpp
 )
-target_link_libraries(rasterizer_tests PRIVATE tessera::rasterizer tessera_test_main)
+target_link_libraries(rasterizer_tests PRIVATE tessera::rasterizer tessera_test_reference tessera_test_main)
 tessera_set_warnings(rasterizer_tests)
 catch_discover_tests(rasterizer_tests TEST_PREFIX "rasterizer: ")

@@ -25,6 +25,7 @@ struct VertexInput {
     VertexStream normal;         ///< 3 components; absent: Uniforms::normal
     VertexStream color;          ///< 3–4 components, RGBA in [0, 1]; absent: Uniforms::color
     std::array<VertexStream, MAX_TEXTURE_UNITS> texCoords{}; ///< (s, t, r, q) per unit
+    VertexStream pointSize;      ///< OES_point_size_array: 1 component; absent: Uniforms::pointSize
 };
 
 struct DrawCommand {

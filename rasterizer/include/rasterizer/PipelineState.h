@@ -28,7 +28,11 @@ enum class BlendEquation : std::uint8_t { Add, Subtract, ReverseSubtract, Min, M
 enum class CullMode : std::uint8_t { None, Back, Front };
 enum class FrontFace : std::uint8_t { CCW, CW };
 enum class ShadeModel : std::uint8_t { Smooth, Flat };
-enum class Primitive : std::uint8_t { Triangles, TriangleStrip, TriangleFan };
+/// GLES 1.1 §2.6.1: points, the three line types and the three triangle types.
+enum class Primitive : std::uint8_t {
+    Triangles, TriangleStrip, TriangleFan,
+    Points, Lines, LineStrip, LineLoop
+};
 
 /// GLES 1.1 texture environment functions (§3.7.12, table 3.16).
 enum class TexEnvMode : std::uint8_t { Replace, Modulate, Decal, Blend, Add };
@@ -53,6 +57,10 @@ struct TextureUnitState {
     TexFilter minFilter = TexFilter::LinearMipmapLinear;
     TexFilter magFilter = TexFilter::Linear; ///< only Nearest or Linear are meaningful
     TexWrap wrapS = TexWrap::Repeat, wrapT = TexWrap::Repeat;
+    /// OES_point_sprite GL_COORD_REPLACE_OES: with PipelineState::pointSprite on,
+    /// points replace this unit's (s, t) by the sprite coordinates (0 → 1 across
+    /// the square, t = 0 on the top row; see src/primitive/PointLineSetup.h).
+    bool coordReplace = false;
 };
 
 struct PipelineState {
@@ -61,7 +69,10 @@ struct PipelineState {
     FrontFace frontFace = FrontFace::CCW;
     ShadeModel shadeModel = ShadeModel::Smooth;
     bool perspectiveCorrection = true;
-    float depthOffsetFactor = 0.0f, depthOffsetUnits = 0.0f; ///< glPolygonOffset; 0,0 = off
+    float depthOffsetFactor = 0.0f, depthOffsetUnits = 0.0f; ///< glPolygonOffset; 0,0 = off (polygons only)
+    bool pointSprite = false;          ///< GL_POINT_SPRITE_OES (§3.3 + OES_point_sprite)
+    /// User clip planes (§2.11): bit i enables Uniforms::clipPlanes[i], i < MAX_CLIP_PLANES.
+    std::uint8_t clipPlaneMask = 0;
 
     // Lighting (§2.12.1). Off: the primary colour is the colour stream (or Uniforms::color).
     bool lighting = false;

@@ -23,8 +23,10 @@ namespace tessera::rast {
 struct ClearParams {
     bool color = true;
     bool depth = true;
+    bool stencil = false;             ///< D24S8: the low byte of each word; D32FS8: Surfaces::stencil
     std::array<float, 4> colorValue{0, 0, 0, 0};
-    float depthValue = 1.0f;
+    float depthValue = 1.0f;          ///< clamped to [0, 1], then quantized to the depth format
+    std::uint8_t stencilValue = 0;
     std::array<bool, 4> colorWriteMask{true, true, true, true};
     bool scissorTest = false;
     std::array<int, 4> scissor{0, 0, 0, 0}; ///< x, y, width, height; origin top-left
@@ -34,11 +36,15 @@ struct ClearParams {
 struct FrameStats {
     std::uint64_t drawCalls = 0;
     std::uint64_t trianglesSubmitted = 0;
+    std::uint64_t pointsSubmitted = 0;    ///< points assembled (Primitive::Points)
+    std::uint64_t linesSubmitted = 0;     ///< line segments assembled (Lines, LineStrip, LineLoop)
+    std::uint64_t pointsDrawn = 0;        ///< points that survived clipping and were binned
+    std::uint64_t linesDrawn = 0;         ///< segments that survived clipping and were binned
     std::uint64_t trianglesClipped = 0;   ///< needed clipping
     std::uint64_t trianglesCulled = 0;    ///< back-face, zero-area or outside
     std::uint64_t trianglesDropped = 0;   ///< bad index or non-finite vertex
     std::uint64_t trianglesBinned = 0;
-    std::uint64_t binEntries = 0;         ///< (triangle, tile) pairs
+    std::uint64_t binEntries = 0;         ///< (triangle, tile) pairs; a point or line segment is two triangles
     std::uint64_t fragmentsShaded = 0;    ///< covered pixels that reached the fragment stage
     std::uint64_t fragmentsWritten = 0;   ///< passed every test
 };

@@ -58,6 +58,21 @@ struct Uniforms {
     float alphaRef = 0.0f;             ///< clamped to [0, 1]
     Vec4 blendColor{0, 0, 0, 0};
     std::array<int, 4> scissor{0, 0, 0, 0}; ///< x, y, width, height; origin top-left
+
+    // Points (§3.3, OES_point_size_array, point parameters). Derived size =
+    // clamp(size·sqrt(1/(a + b·d + c·d²)), pointSizeMin, pointSizeMax), d = eye distance;
+    // then clamped to [1, MAX_POINT_SIZE] for rasterization.
+    float pointSize = 1.0f;            ///< glPointSize; used without a VertexInput::pointSize stream
+    float pointSizeMin = 0.0f, pointSizeMax = static_cast<float>(MAX_POINT_SIZE);
+    std::array<float, 3> pointDistanceAttenuation{1, 0, 0}; ///< a, b, c
+    float pointFadeThresholdSize = 1.0f;
+
+    // Lines (§3.4): rasterized width round(lineWidth), clamped to [1, MAX_LINE_WIDTH].
+    float lineWidth = 1.0f;
+
+    /// User clip planes (§2.11) in eye space: a point is kept where (a, b, c, d)·eye ≥ 0.
+    /// Only the planes enabled by PipelineState::clipPlaneMask are used.
+    std::array<Vec4, MAX_CLIP_PLANES> clipPlanes{};
 };
 static_assert(MAX_TEXTURE_UNITS == 4, "update the textureMatrices initialiser");
 

@@ -6,7 +6,10 @@
 // by the shared_ptr copies Scene holds until the next beginFrame().
 #pragma once
 
+#include "vertex/Clipper.h"
+
 #include <rasterizer/PipelineState.h>
+#include <rasterizer/Surface.h>
 #include <rasterizer/Texture.h>
 
 #include <cstdint>
@@ -33,6 +36,8 @@ struct DrawState {
     float blendColor[4] = {};                   ///< clamped to [0, 1]
     bool depthTest = false;                     ///< state.depthTest && a depth plane exists
     bool depthWrite = false;                    ///< state.depthWrite && a depth plane exists
+    DepthFormat depthFormat = DepthFormat::D32F; ///< the target's (polygon offset unit r)
+    UserClipPlanes clipPlanes;                  ///< enabled user planes (§2.11), eye space
     int activeUnits = 0;                        ///< count of units with a texture
 };
 static_assert(std::is_trivially_destructible_v<DrawState>);

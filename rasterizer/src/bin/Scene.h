@@ -31,6 +31,8 @@ struct ClearCommand {
     bool colorMask[4] = {true, true, true, true};
     std::uint8_t colorValue[4] = {};
     float depthValue = 1.0f;
+    bool stencil = false;            ///< D24S8 low byte / D32FS8 stencil plane
+    std::uint8_t stencilValue = 0;
 };
 
 struct BinEntry {

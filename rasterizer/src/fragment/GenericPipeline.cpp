@@ -7,6 +7,7 @@
 #include "fragment/stages/CompareFunc.h"
 #include "fragment/stages/Fog.h"
 #include "fragment/stages/TexEnv.h"
+#include "format/DepthStencil.h"
 #include "texture/Sampler.h"
 
 namespace tessera::rast {
@@ -105,15 +106,11 @@ void shadeQuadGeneric(const SetupTriangle& tri, const Surfaces& target, int x, i
 
         // Depth test (§4.1.5). M3G's rule: depth is written when depthWrite is
         // set even if the test is disabled; without a depth plane neither happens.
-        if (ds.depthTest || ds.depthWrite) {
-            float* dp = target.depth.values + static_cast<std::size_t>(py) * target.depth.rowStride +
-                        static_cast<std::size_t>(px);
-            double zc = depth[p];
-            zc = zc > 0.0 ? (zc < 1.0 ? zc : 1.0) : 0.0;
-            const float z = static_cast<float>(zc);
-            if (ds.depthTest && !compare(st.depthFunc, z, *dp)) continue;
-            if (ds.depthWrite) *dp = z;
-        }
+        // The depth is clamped and quantized to the plane's format first, so the
+        // compare is between stored values (format/DepthStencil.h).
+        if ((ds.depthTest || ds.depthWrite) &&
+            !depthTestWrite(target.depth, px, py, depth[p], st.depthFunc, ds.depthTest, ds.depthWrite))
+            continue;
 
         ++written;
         if (!anyColorWrite) continue;

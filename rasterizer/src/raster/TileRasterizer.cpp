@@ -1,6 +1,8 @@
 // Tile rendering (see TileRasterizer.h).
 #include "raster/TileRasterizer.h"
 
+#include "format/DepthStencil.h"
+
 #include "raster/TriangleTraversal.h"
 
 #include <algorithm>
@@ -18,12 +20,10 @@ void clearRect(const ClearCommand& cmd, const PixelRect& r, const Surfaces& targ
                     if (cmd.colorMask[c]) row[static_cast<std::size_t>(x) * 4 + static_cast<std::size_t>(c)] = cmd.colorValue[c];
         }
     }
-    if (cmd.depth && target.depth.values) {
-        for (int y = r.y0; y <= r.y1; ++y) {
-            float* row = target.depth.values + static_cast<std::size_t>(y) * target.depth.rowStride;
-            std::fill(row + r.x0, row + r.x1 + 1, cmd.depthValue);
-        }
-    }
+    // Depth quantized to the plane's format; stencil in D24S8's low byte or the
+    // separate D32FS8 plane (format/DepthStencil.h).
+    if (cmd.depth || cmd.stencil)
+        clearDepthStencil(target, r.x0, r.y0, r.x1, r.y1, cmd.depth, cmd.depthValue, cmd.stencil, cmd.stencilValue);
 }
 
 void rasterizeTriangle(const SetupTriangle& tri, const PixelRect& tileRect, const Surfaces& target,

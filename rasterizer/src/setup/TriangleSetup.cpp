@@ -3,6 +3,7 @@
 // submitting thread, so tile workers only ever read the results.
 #include "setup/TriangleSetup.h"
 
+#include "format/DepthStencil.h"
 #include "vertex/Clipper.h"
 
 #include <algorithm>
@@ -89,6 +90,11 @@ const SetupTriangle* setupTriangle(const ViewportTransform& vt, const PixelRect&
     double wz[3];
     float invW[3];
     for (int i = 0; i < 3; ++i) {
+        // Defence in depth: the draw loop drops non-finite input and the clipper
+        // computes in double, so this never fires; if it did, converting NaN to
+        // int64 in snap() would be undefined behaviour, so cull instead.
+        for (float c : in[i]->clip)
+            if (!std::isfinite(c)) return nullptr;
         // The clipper guarantees w ≥ ε up to its last-bit round-off; the max
         // makes 1/w finite in every case.
         const double w = std::max(in[i]->clip[3], CLIP_W_EPSILON);
@@ -149,8 +155,9 @@ const SetupTriangle* setupTriangle(const ViewportTransform& vt, const PixelRect&
     }
 
     // Polygon offset (§3.5.5): o = factor·m + units·r, m = max(|dz/dx|, |dz/dy|)
-    // in window pixels, r = 2^-24 (the smallest resolvable difference of a 24-bit
-    // depth buffer; our float depth has at least that resolution on [0.5, 1]).
+    // in window pixels, r the depth format's minimum resolvable difference
+    // (depthOffsetUnit(), format/DepthStencil.h: one quantum for D16/D24, 2^(e−23)
+    // for float depth with e the exponent of the largest |z|).
     if (draw.state.depthOffsetFactor != 0.0f || draw.state.depthOffsetUnits != 0.0f) {
         double dzdx = 0, dzdy = 0;
         for (int i = 0; i < 3; ++i) {
@@ -160,7 +167,9 @@ const SetupTriangle* setupTriangle(const ViewportTransform& vt, const PixelRect&
         dzdx *= tri->invArea2;
         dzdy *= tri->invArea2;
         const double m = std::max(std::abs(dzdx), std::abs(dzdy));
-        const double o = draw.state.depthOffsetFactor * m + draw.state.depthOffsetUnits * 0x1p-24;
+        const double maxZ = std::max({std::abs(tri->z[0]), std::abs(tri->z[1]), std::abs(tri->z[2])});
+        const double o = draw.state.depthOffsetFactor * m +
+                         draw.state.depthOffsetUnits * depthOffsetUnit(draw.depthFormat, maxZ);
         tri->depthOffset = std::isfinite(o) ? o : 0.0;
     }
 

@@ -25,6 +25,8 @@ inline constexpr int ATTR_COUNT = ATTR_FOG_Z + 1;
 
 struct ShadedVertex {
     float clip[4];          ///< x, y, z, w in clip space
+    float eye[4];           ///< homogeneous eye-space position (user clip planes, §2.11)
+    float pointSize;        ///< point size before attenuation: the size stream or Uniforms::pointSize
     float attr[ATTR_COUNT]; ///< see the table above
 };
 

@@ -80,6 +80,17 @@ const ShadedVertex* VertexProcessor::process(const DrawCommand& cmd,
         fetch(in.position, i, 4, obj);
         mulMat4(u.modelView, obj, eye);
         mulMat4(u.projection, eye, v.clip);
+        for (int k = 0; k < 4; ++k) v.eye[k] = eye[k];
+
+        // Point size (OES_point_size_array): the stream's first component, else the
+        // current size; attenuation is applied by point setup (PointLineSetup.cpp).
+        if (in.pointSize.data) {
+            float ps[4];
+            fetch(in.pointSize, i, 1, ps);
+            v.pointSize = ps[0];
+        } else {
+            v.pointSize = u.pointSize;
+        }
 
         // Colour: the colour stream (missing alpha = 1) or the current colour.
         float color[4];
