@@ -16,8 +16,18 @@ target_compile_definitions(tessera_test_support PUBLIC
   TESSERA_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output")
 tessera_set_warnings(tessera_test_support)
 
+# The int64/double reference rasterizer (public rasterizer headers only).
+add_library(tessera_test_reference STATIC support/ReferenceRasterizer.cpp)
+target_include_directories(tessera_test_reference PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(tessera_test_reference PUBLIC tessera::rasterizer)
+tessera_set_warnings(tessera_test_reference)
+
 add_subdirectory(rasterizer)
 add_subdirectory(engine)
 add_subdirectory(loaders)
 add_subdirectory(render)
 add_subdirectory(install)
+add_subdirectory(stability)
+if(TESSERA_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

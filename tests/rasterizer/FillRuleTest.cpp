@@ -1,9 +1,10 @@
-// FillRuleTest: the rasterizer's coverage against an independent, deliberately
-// simple int64 reference (snap to 1/256, pixel centres, top-left rule written
-// from its geometric definition). Triangles are drawn with additive blending
+// FillRuleTest: the rasterizer's coverage against the independent, deliberately
+// simple int64 reference of tests/support/ReferenceRasterizer.h (snap to 1/256,
+// pixel centres, top-left rule written from its geometric definition). Triangles are drawn with additive blending
 // (ONE, ONE) at 1/255 each, so every pixel's red byte is the number of
 // triangles covering it: shared edges must give exactly 1, never 0 or 2.
 #include "TestHelpers.h"
+#include "support/ReferenceRasterizer.h"
 
 #include <catch2/catch.hpp>
 
@@ -20,50 +21,14 @@ namespace {
 
 constexpr int W = 256, H = 256;
 
-struct Pt {
-    std::int64_t x, y; // window coordinates in 1/256 pixel, y down
-};
+using Pt = tessera::test::FixedPoint; // window coordinates in 1/256 pixel, y down
 
-std::int64_t orient(Pt a, Pt b, Pt p) { return (b.x - a.x) * (p.y - a.y) - (b.y - a.y) * (p.x - a.x); }
+std::int64_t orient(Pt a, Pt b, Pt p) { return tessera::test::doubledArea(a, b, p); }
 
-/// Reference coverage: adds 1 to every pixel whose centre the triangle owns.
-/// The rule, from its definition: a centre on an edge belongs to the triangle
-/// iff the edge is a top edge (horizontal, the third vertex below it, y down)
-/// or a left edge (not horizontal, the interior to its right, i.e. stepping
-/// from the edge towards +x enters the triangle).
-void referenceRaster(Pt a, Pt b, Pt c, std::vector<int>& counts) {
-    const std::int64_t area = orient(a, b, c);
-    if (area == 0) return;
-    const Pt v[3] = {a, b, c};
-    bool owns[3];
-    for (int i = 0; i < 3; ++i) {
-        const Pt u = v[i], w = v[(i + 1) % 3], third = v[(i + 2) % 3];
-        if (u.y == w.y) {
-            owns[i] = third.y > u.y; // top edge
-        } else {
-            // Side of +x relative to the edge: orient(u, w, u + (1, 0)) = −dy.
-            const std::int64_t sideOfPlusX = -(w.y - u.y);
-            const std::int64_t sideOfThird = orient(u, w, third);
-            owns[i] = (sideOfPlusX > 0) == (sideOfThird > 0);
-        }
-    }
-    const std::int64_t minx = std::min({a.x, b.x, c.x}), maxx = std::max({a.x, b.x, c.x});
-    const std::int64_t miny = std::min({a.y, b.y, c.y}), maxy = std::max({a.y, b.y, c.y});
-    const int px0 = std::max<int>(0, static_cast<int>(minx / 256) - 1);
-    const int px1 = std::min<int>(W - 1, static_cast<int>(maxx / 256) + 1);
-    const int py0 = std::max<int>(0, static_cast<int>(miny / 256) - 1);
-    const int py1 = std::min<int>(H - 1, static_cast<int>(maxy / 256) + 1);
-    for (int py = py0; py <= py1; ++py)
-        for (int px = px0; px <= px1; ++px) {
-            const Pt p{px * 256 + 128, py * 256 + 128};
-            bool inside = true;
-            for (int i = 0; i < 3 && inside; ++i) {
-                std::int64_t e = orient(v[i], v[(i + 1) % 3], p);
-                if (area < 0) e = -e; // make the interior positive
-                if (e < 0 || (e == 0 && !owns[i])) inside = false;
-            }
-            if (inside) ++counts[static_cast<std::size_t>(py * W + px)];
-        }
+/// Reference coverage: adds 1 to every pixel whose centre the triangle owns
+/// (support/ReferenceRasterizer.h: the top-left rule from its geometric definition).
+void referenceRaster(Pt a, Pt b, Pt c, tessera::test::CoverageMap& counts) {
+    tessera::test::rasterizeExact(a, b, c, {0, 0, W - 1, H - 1}, counts);
 }
 
 struct Mesh {
@@ -102,10 +67,13 @@ std::vector<int> renderCounts(const Mesh& mesh, int threads, Primitive prim = Pr
 }
 
 std::vector<int> referenceCounts(const Mesh& mesh, const std::vector<std::uint32_t>& triangleList) {
-    std::vector<int> counts(static_cast<std::size_t>(W * H), 0);
+    tessera::test::CoverageMap map(W, H);
     for (std::size_t i = 0; i + 2 < triangleList.size(); i += 3)
         referenceRaster(mesh.points[triangleList[i]], mesh.points[triangleList[i + 1]],
-                        mesh.points[triangleList[i + 2]], counts);
+                        mesh.points[triangleList[i + 2]], map);
+    std::vector<int> counts(static_cast<std::size_t>(W * H), 0);
+    for (int y = 0; y < H; ++y)
+        for (int x = 0; x < W; ++x) counts[static_cast<std::size_t>(y * W + x)] = map.at(x, y);
     return counts;
 }
 
@@ -163,9 +131,7 @@ void checkUnion(const std::vector<int>& counts, const std::vector<Pt>& outline) 
     REQUIRE(bad == 0);
 }
 
-Pt snapPx(double x, double y) {
-    return {static_cast<std::int64_t>(std::floor(x * 256.0 + 0.5)), static_cast<std::int64_t>(std::floor(y * 256.0 + 0.5))};
-}
+Pt snapPx(double x, double y) { return tessera::test::snapWindow(x, y); }
 
 } // namespace
 
