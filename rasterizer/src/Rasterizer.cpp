@@ -15,6 +15,7 @@
 #include "vertex/VertexProcessor.h"
 #include "primitive/PointLineSetup.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -22,11 +23,40 @@
 
 namespace tessera::rast {
 
+namespace {
+
+/// One set-up triangle and the submitted triangle it came from (clipping may
+/// turn one submitted triangle into several set-up ones).
+struct SetupItem {
+    const SetupTriangle* tri;
+    int source;
+};
+
+/// Counters of one range of triangles, merged in submission order.
+struct SetupCounts {
+    std::uint64_t submitted = 0, dropped = 0, clipped = 0, culledEarly = 0;
+};
+
+/// Everything setupRange() reads; all of it is read-only while tasks run.
+struct SetupJob {
+    const DrawCommand* cmd;
+    const DrawState* ds;
+    const ShadedVertex* verts;
+    const ViewportTransform* transform;
+    PixelRect clipRect;
+};
+
+} // namespace
+
 struct Rasterizer::Impl {
-    explicit Impl(int threads) : executor(threads) {
+    explicit Impl(const RasterizerOptions& o) : options(o), executor(o.threads) {
         counters.resize(static_cast<std::size_t>(executor.threadCount() > 0 ? executor.threadCount() : 1));
     }
 
+    /// Triangles set up per group on the submitting thread between budget checks.
+    static constexpr int SERIAL_GROUP = 1024;
+
+    RasterizerOptions options;
     TileExecutor executor;
     Scene scene;
     VertexProcessor vertexProcessor;
@@ -38,11 +68,22 @@ struct Rasterizer::Impl {
     FrameStats stats{};
     bool inFrame = false;
 
+    // Parallel setup of one draw (see draw()): the job, the current group of
+    // triangles [groupFirst, groupEnd) in chunks of chunkTriangles, and each
+    // chunk's results, binned in chunk order.
+    SetupJob job{};
+    int parallelTasks = 1, chunkTriangles = 1, groupFirst = 0, groupEnd = 0;
+    std::vector<std::vector<SetupItem>> chunkItems;
+    std::vector<SetupCounts> chunkCounts;
+
     void draw(const DrawCommand& cmd);
     DrawState* makeDrawState(const DrawCommand& cmd);
-    void drawTriangle(const DrawState& ds, const PixelRect& clipRect, const ShadedVertex* verts,
-                      const std::uint32_t idx[3]);
+    void binItems(const std::vector<SetupItem>& items, const SetupCounts& counts);
+    void flush();
+    void renderBins();
     static void renderTask(void* self, int tile, int thread) noexcept;
+    static void vertexTask(void* self, int task, int thread) noexcept;
+    static void setupTask(void* self, int task, int thread) noexcept;
 };
 
 namespace {
@@ -106,45 +147,135 @@ DrawState* Rasterizer::Impl::makeDrawState(const DrawCommand& cmd) {
     return ds;
 }
 
-void Rasterizer::Impl::drawTriangle(const DrawState& ds, const PixelRect& clipRect,
-                                    const ShadedVertex* verts, const std::uint32_t idx[3]) {
-    const ShadedVertex& a = verts[idx[0]];
-    const ShadedVertex& b = verts[idx[1]];
-    const ShadedVertex& c = verts[idx[2]];
-    // GL's provoking vertex for FLAT shading is the last vertex of the triangle
-    // (§2.13.7, table 2.9), whatever clipping does to the polygon.
-    const float* provoking = c.attr + ATTR_COLOR; // front (4) then back (4)
+namespace {
 
-    // A non-finite position makes this triangle meaningless; drop it alone.
-    if (!finiteClip(a) || !finiteClip(b) || !finiteClip(c)) {
-        ++stats.trianglesDropped;
-        return;
+/// Indices of triangle k of the draw (GLES 1.1 §2.6.1).
+void triangleIndices(const DrawCommand& cmd, int k, std::uint32_t idx[3]) noexcept {
+    auto index = [&](int i) -> std::uint32_t {
+        return cmd.indices ? cmd.indices[i] : static_cast<std::uint32_t>(i);
+    };
+    switch (cmd.primitive) {
+    case Primitive::Triangles:
+        idx[0] = index(3 * k);
+        idx[1] = index(3 * k + 1);
+        idx[2] = index(3 * k + 2);
+        break;
+    case Primitive::TriangleStrip:
+        // Odd triangles swap their first two vertices so every triangle of the
+        // strip has the same winding; the provoking vertex stays last.
+        idx[0] = index(k % 2 == 0 ? k : k + 1);
+        idx[1] = index(k % 2 == 0 ? k + 1 : k);
+        idx[2] = index(k + 2);
+        break;
+    case Primitive::TriangleFan:
+    default:
+        idx[0] = index(0);
+        idx[1] = index(k + 1);
+        idx[2] = index(k + 2);
+        break;
     }
-    if (transform.empty) {
-        ++stats.trianglesCulled;
-        return;
-    }
+}
 
-    ShadedVertex poly[MAX_CLIP_VERTICES];
-    int count = 0;
-    const ClipResult clip = clipTriangle(a, b, c, transform.guardX, transform.guardY, poly, count, &ds.clipPlanes);
-    int entries = 0;
-    if (clip == ClipResult::Inside) {
-        if (const SetupTriangle* t = setupTriangle(transform, clipRect, ds, a, b, c, provoking, scene.arena()))
-            entries += scene.binTriangle(t);
-    } else if (clip == ClipResult::Clipped) {
-        ++stats.trianglesClipped;
-        for (int i = 1; i + 1 < count; ++i)
-            if (const SetupTriangle* t = setupTriangle(transform, clipRect, ds, poly[0], poly[i], poly[i + 1],
-                                                       provoking, scene.arena()))
-                entries += scene.binTriangle(t);
+/// Assembly, clipping and setup of triangles [k0, k1): a pure function of the
+/// job but for the allocations in `arena`, so ranges may run on any thread; the
+/// results are binned afterwards, in submission order, by the submitting thread.
+void setupRange(const SetupJob& job, int k0, int k1, Arena& arena, std::vector<SetupItem>& out,
+                SetupCounts& counts) noexcept {
+    const DrawState& ds = *job.ds;
+    const ViewportTransform& vt = *job.transform;
+    const auto limit = static_cast<std::uint32_t>(job.cmd->vertices.vertexCount);
+    for (int k = k0; k < k1; ++k) {
+        std::uint32_t idx[3];
+        triangleIndices(*job.cmd, k, idx);
+        ++counts.submitted;
+        if (idx[0] >= limit || idx[1] >= limit || idx[2] >= limit) {
+            ++counts.dropped; // never read out of range
+            continue;
+        }
+        const ShadedVertex& a = job.verts[idx[0]];
+        const ShadedVertex& b = job.verts[idx[1]];
+        const ShadedVertex& c = job.verts[idx[2]];
+        // A non-finite position makes this triangle meaningless; drop it alone.
+        if (!finiteClip(a) || !finiteClip(b) || !finiteClip(c)) {
+            ++counts.dropped;
+            continue;
+        }
+        // GL's provoking vertex for FLAT shading is the last vertex of the
+        // triangle (§2.13.7, table 2.9), whatever clipping does to the polygon.
+        const float* provoking = c.attr + ATTR_COLOR; // front (4) then back (4)
+        const std::size_t before = out.size();
+        if (!vt.empty) {
+            ShadedVertex poly[MAX_CLIP_VERTICES];
+            int count = 0;
+            const ClipResult clip = clipTriangle(a, b, c, vt.guardX, vt.guardY, poly, count, &ds.clipPlanes);
+            if (clip == ClipResult::Inside) {
+                if (const SetupTriangle* t = setupTriangle(vt, job.clipRect, ds, a, b, c, provoking, arena))
+                    out.push_back({t, k});
+            } else if (clip == ClipResult::Clipped) {
+                ++counts.clipped;
+                for (int i = 1; i + 1 < count; ++i)
+                    if (const SetupTriangle* t = setupTriangle(vt, job.clipRect, ds, poly[0], poly[i], poly[i + 1],
+                                                               provoking, arena))
+                        out.push_back({t, k});
+            }
+        }
+        if (out.size() == before) ++counts.culledEarly;
     }
-    stats.binEntries += static_cast<std::uint64_t>(entries);
-    if (entries > 0) {
-        ++stats.trianglesBinned;
-    } else {
-        ++stats.trianglesCulled;
+}
+
+} // namespace
+
+void Rasterizer::Impl::binItems(const std::vector<SetupItem>& items, const SetupCounts& counts) {
+    stats.trianglesSubmitted += counts.submitted;
+    stats.trianglesDropped += counts.dropped;
+    stats.trianglesClipped += counts.clipped;
+    stats.trianglesCulled += counts.culledEarly;
+    for (std::size_t i = 0; i < items.size();) {
+        // All set-up pieces of one submitted triangle: binned if any landed in a tile.
+        const int source = items[i].source;
+        int entries = 0;
+        for (; i < items.size() && items[i].source == source; ++i) entries += scene.binTriangle(items[i].tri);
+        stats.binEntries += static_cast<std::uint64_t>(entries);
+        if (entries > 0) ++stats.trianglesBinned;
+        else ++stats.trianglesCulled;
     }
+}
+
+void Rasterizer::Impl::flush() {
+    // The scene is over its budget: render what is binned (in order, so the
+    // result is exactly as if nothing had happened) and start empty arenas.
+    renderBins();
+    scene.restart();
+    ++stats.flushes;
+}
+
+void Rasterizer::Impl::renderBins() {
+    executor.run(scene.tileCount(), &Impl::renderTask, this);
+    // Per-thread counters are merged once here — no atomics in the pixel path.
+    for (FragmentCounters& c : counters) {
+        stats.fragmentsShaded += c.shaded;
+        stats.fragmentsWritten += c.written;
+        c = FragmentCounters{};
+    }
+}
+
+void Rasterizer::Impl::vertexTask(void* self, int task, int) noexcept {
+    Impl& impl = *static_cast<Impl*>(self);
+    const int n = impl.vertexProcessor.vertexCount();
+    const int per = (n + impl.parallelTasks - 1) / impl.parallelTasks;
+    impl.vertexProcessor.run(task * per, std::min(n, (task + 1) * per));
+}
+
+void Rasterizer::Impl::setupTask(void* self, int task, int thread) noexcept {
+    Impl& impl = *static_cast<Impl*>(self);
+    const int k0 = impl.groupFirst + task * impl.chunkTriangles;
+    const int k1 = std::min(impl.groupEnd, k0 + impl.chunkTriangles);
+    auto& out = impl.chunkItems[static_cast<std::size_t>(task)];
+    out.clear();
+    impl.chunkCounts[static_cast<std::size_t>(task)] = SetupCounts{};
+    if (k0 < k1)
+        setupRange(impl.job, k0, k1, impl.scene.workerArena(thread), out,
+                   impl.chunkCounts[static_cast<std::size_t>(task)]);
 }
 
 void Rasterizer::Impl::draw(const DrawCommand& cmd) {
@@ -153,11 +284,25 @@ void Rasterizer::Impl::draw(const DrawCommand& cmd) {
     const int n = cmd.indexCount > 0 ? cmd.indexCount : 0;
     const int minIndices = cmd.primitive == Primitive::Points ? 1 : (isPointOrLine(cmd.primitive) ? 2 : 3);
     if (!inFrame || !cmd.vertices.position.data || vertexCount <= 0 || n < minIndices) return;
+    if (scene.bytesUsed() > options.arenaBytes) flush();
 
     DrawState* ds = makeDrawState(cmd);
     bool active[MAX_TEXTURE_UNITS];
     for (int t = 0; t < MAX_TEXTURE_UNITS; ++t) active[t] = ds->textures[t] != nullptr;
-    const ShadedVertex* verts = vertexProcessor.process(cmd, active);
+    const int triangles = isPointOrLine(cmd.primitive) ? 0
+                          : cmd.primitive == Primitive::Triangles ? n / 3 : n - 2;
+    // Large draws are transformed and set up on the workers; small ones are not
+    // worth waking them (the threshold is an option, see RasterizerOptions).
+    const bool parallel = executor.threadCount() >= 2 && triangles >= options.parallelSetupMinTriangles;
+    vertexProcessor.begin(cmd, active);
+    if (parallel) {
+        parallelTasks = 4 * executor.threadCount();
+        executor.run(parallelTasks, &Impl::vertexTask, this);
+        ++stats.parallelDraws;
+    } else {
+        vertexProcessor.run(0, vertexCount);
+    }
+    const ShadedVertex* verts = vertexProcessor.vertices();
 
     // Pixels outside the viewport are outside GL's view volume (§2.11); with a
     // guard band instead of side clipping they are removed here, with the scissor.
@@ -169,39 +314,30 @@ void Rasterizer::Impl::draw(const DrawCommand& cmd) {
         return;
     }
 
-    auto index = [&](int i) -> std::uint32_t {
-        return cmd.indices ? cmd.indices[i] : static_cast<std::uint32_t>(i);
-    };
-    const int triangles = cmd.primitive == Primitive::Triangles ? n / 3 : n - 2;
-    const auto limit = static_cast<std::uint32_t>(vertexCount);
-    for (int k = 0; k < triangles; ++k) {
-        std::uint32_t idx[3];
-        switch (cmd.primitive) {
-        case Primitive::Triangles:
-            idx[0] = index(3 * k);
-            idx[1] = index(3 * k + 1);
-            idx[2] = index(3 * k + 2);
-            break;
-        case Primitive::TriangleStrip:
-            // §2.6.1: odd triangles swap their first two vertices so every
-            // triangle of the strip has the same winding.
-            idx[0] = index(k % 2 == 0 ? k : k + 1);
-            idx[1] = index(k % 2 == 0 ? k + 1 : k);
-            idx[2] = index(k + 2);
-            break;
-        case Primitive::TriangleFan:
-        default:
-            idx[0] = index(0);
-            idx[1] = index(k + 1);
-            idx[2] = index(k + 2);
-            break;
+    // Triangles in groups: set up (in parallel, or here), bin in submission
+    // order, then check the scene's budget. A flush renders the bins and frees
+    // the arenas, so the draw's state is copied into the fresh arena again.
+    job = {&cmd, ds, verts, &transform, clipRect};
+    const int tasks = parallel ? 4 * executor.threadCount() : 1;
+    chunkTriangles = parallel ? 256 : SERIAL_GROUP;
+    chunkItems.resize(static_cast<std::size_t>(tasks));
+    chunkCounts.resize(static_cast<std::size_t>(tasks));
+    for (int k = 0; k < triangles; k += tasks * chunkTriangles) {
+        groupFirst = k;
+        groupEnd = std::min(triangles, k + tasks * chunkTriangles);
+        if (parallel) {
+            executor.run(tasks, &Impl::setupTask, this);
+        } else {
+            chunkItems[0].clear();
+            chunkCounts[0] = SetupCounts{};
+            setupRange(job, groupFirst, groupEnd, scene.arena(), chunkItems[0], chunkCounts[0]);
         }
-        ++stats.trianglesSubmitted;
-        if (idx[0] >= limit || idx[1] >= limit || idx[2] >= limit) {
-            ++stats.trianglesDropped; // never read out of range
-            continue;
+        for (int t = 0; t < tasks; ++t)
+            binItems(chunkItems[static_cast<std::size_t>(t)], chunkCounts[static_cast<std::size_t>(t)]);
+        if (groupEnd < triangles && scene.bytesUsed() > options.arenaBytes) {
+            flush();
+            job.ds = makeDrawState(cmd);
         }
-        drawTriangle(*ds, clipRect, verts, idx);
     }
 }
 
@@ -210,7 +346,23 @@ void Rasterizer::Impl::renderTask(void* self, int tile, int thread) noexcept {
     renderTile(impl.scene, tile, impl.surfaces, impl.counters[static_cast<std::size_t>(thread)]);
 }
 
-Rasterizer::Rasterizer(int threads) : impl_(std::make_unique<Impl>(threads)) {}
+namespace {
+RasterizerOptions checked(RasterizerOptions o) {
+    if (o.tileSize < 16 || o.tileSize > 256 || o.tileSize % 16 != 0)
+        throw std::invalid_argument("Rasterizer::Rasterizer(): tile size " + std::to_string(o.tileSize) +
+                                    " is not a multiple of 16 in [16, 256]");
+    if (o.parallelSetupMinTriangles < 1) o.parallelSetupMinTriangles = 1;
+    return o;
+}
+RasterizerOptions withThreads(int threads) {
+    RasterizerOptions o;
+    o.threads = threads;
+    return o;
+}
+} // namespace
+
+Rasterizer::Rasterizer(int threads) : Rasterizer(withThreads(threads)) {}
+Rasterizer::Rasterizer(const RasterizerOptions& options) : impl_(std::make_unique<Impl>(checked(options))) {}
 Rasterizer::~Rasterizer() = default;
 
 void Rasterizer::beginFrame(const Surfaces& surfaces, const Viewport& viewport) {
@@ -223,7 +375,7 @@ void Rasterizer::beginFrame(const Surfaces& surfaces, const Viewport& viewport) 
     d.surfaces = surfaces;
     d.stats = FrameStats{};
     for (FragmentCounters& c : d.counters) c = FragmentCounters{};
-    d.scene.begin(surfaces.width, surfaces.height);
+    d.scene.begin(surfaces.width, surfaces.height, d.options.tileSize, std::max(1, d.executor.threadCount()));
     d.inFrame = true;
     setViewport(viewport);
 }
@@ -239,6 +391,7 @@ void Rasterizer::setViewport(const Viewport& viewport) {
 void Rasterizer::clear(const ClearParams& params) {
     Impl& d = *impl_;
     if (!d.inFrame || (!params.color && !params.depth && !params.stencil)) return;
+    if (d.scene.bytesUsed() > d.options.arenaBytes) d.flush();
     ClearCommand* cmd = d.scene.arena().make<ClearCommand>();
     cmd->rect = scissorRect(params.scissorTest, params.scissor.data(), d.surfaces.width, d.surfaces.height);
     cmd->color = params.color;
@@ -262,16 +415,11 @@ void Rasterizer::draw(const DrawCommand& command) {
 void Rasterizer::finish() {
     Impl& d = *impl_;
     if (!d.inFrame) return;
-    d.executor.run(d.scene.tileCount(), &Impl::renderTask, &d);
-    // Per-thread counters are merged once here — no atomics in the pixel path.
-    for (FragmentCounters& c : d.counters) {
-        d.stats.fragmentsShaded += c.shaded;
-        d.stats.fragmentsWritten += c.written;
-        c = FragmentCounters{};
-    }
+    d.renderBins();
     // Everything recorded so far is on the surfaces; later draws in the same
     // frame start from empty bins (allocations stay valid until beginFrame()).
     d.scene.clearBins();
+    d.stats.stateCommands = d.scene.stateCommands();
 }
 
 int Rasterizer::threadCount() const noexcept { return impl_->executor.threadCount(); }

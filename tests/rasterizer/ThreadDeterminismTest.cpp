@@ -8,6 +8,7 @@
 #include <catch2/catch.hpp>
 
 #include <cstring>
+#include <stdexcept>
 #include <random>
 
 using namespace tessera::rast;
@@ -129,9 +130,9 @@ struct Result {
     FrameStats stats;
 };
 
-Result render(const std::vector<DrawData>& draws, int threads) {
+Result render(const std::vector<DrawData>& draws, const RasterizerOptions& options) {
     Target target(W, H);
-    Rasterizer rast(threads);
+    Rasterizer rast(options);
     Result r;
     for (int frame = 0; frame < 2; ++frame) { // the second frame reuses arena and bins
         rast.beginFrame(target.surfaces(), target.fullViewport());
@@ -163,13 +164,13 @@ TEST_CASE("ThreadDeterminism: 0, 1, 2 and 3 threads give bit-identical frames", 
     for (std::uint32_t seed : {1u, 2u, 3u}) {
         INFO("seed " << seed);
         const std::vector<DrawData> scene = makeScene(seed);
-        const Result ref = render(scene, 0);
+        const Result ref = render(scene, RasterizerOptions{0});
         REQUIRE(ref.stats.trianglesSubmitted > 300);
         REQUIRE(ref.stats.trianglesClipped > 0);
         REQUIRE(ref.stats.fragmentsWritten > 1000);
         for (int threads : {1, 2, 3}) {
             INFO("threads " << threads);
-            const Result r = render(scene, threads);
+            const Result r = render(scene, RasterizerOptions{threads});
             CHECK(std::memcmp(r.color.data(), ref.color.data(), ref.color.size()) == 0);
             CHECK(std::memcmp(r.depth.data(), ref.depth.data(), ref.depth.size() * sizeof(float)) == 0);
             CHECK(r.stats.fragmentsShaded == ref.stats.fragmentsShaded);
@@ -186,4 +187,99 @@ TEST_CASE("ThreadDeterminism: threadCount reports the workers", "[rasterizer][th
     CHECK(Rasterizer(0).threadCount() == 0);
     CHECK(Rasterizer(3).threadCount() == 3);
     CHECK(Rasterizer(-1).threadCount() >= 1);
+}
+
+TEST_CASE("Scheduling: tile size, arena budget and parallel setup change no bit", "[rasterizer][threads]") {
+    // Every way of scheduling the same frame: tiles of 16 to 256 pixels, a budget
+    // so small that the scene is flushed and restarted many times, and setup of
+    // every draw on the workers. Colour, depth and the primitive accounting must
+    // not move; only the scheduling counters may.
+    struct Row { const char* name; RasterizerOptions options; };
+    RasterizerOptions serial{0};
+    serial.parallelSetupMinTriangles = 1 << 30;
+    std::vector<Row> rows;
+    for (int tile : {16, 32, 48, 128, 256}) {
+        RasterizerOptions o{2};
+        o.tileSize = tile;
+        rows.push_back({"tile size", o});
+    }
+    for (int threads : {0, 2}) {
+        RasterizerOptions o{threads};
+        o.arenaBytes = 16 << 10; // 16 KiB: a flush every few draws
+        rows.push_back({"tiny arena", o});
+    }
+    for (int tile : {16, 64}) {
+        RasterizerOptions o{2};
+        o.parallelSetupMinTriangles = 1; // every draw set up on the workers
+        o.tileSize = tile;
+        o.arenaBytes = 32 << 10;
+        rows.push_back({"parallel setup", o});
+    }
+    for (std::uint32_t seed : {4u, 5u}) {
+        INFO("seed " << seed);
+        const std::vector<DrawData> scene = makeScene(seed);
+        const Result ref = render(scene, serial);
+        REQUIRE(ref.stats.flushes == 0);
+        REQUIRE(ref.stats.parallelDraws == 0);
+        for (const Row& row : rows) {
+            INFO(row.name << ": threads " << row.options.threads << ", tile " << row.options.tileSize << ", arena "
+                          << row.options.arenaBytes << ", parallel from " << row.options.parallelSetupMinTriangles);
+            const Result r = render(scene, row.options);
+            CHECK(std::memcmp(r.color.data(), ref.color.data(), ref.color.size()) == 0);
+            CHECK(std::memcmp(r.depth.data(), ref.depth.data(), ref.depth.size() * sizeof(float)) == 0);
+            CHECK(r.stats.trianglesSubmitted == ref.stats.trianglesSubmitted);
+            CHECK(r.stats.trianglesDropped == ref.stats.trianglesDropped);
+            CHECK(r.stats.trianglesClipped == ref.stats.trianglesClipped);
+            // A triangle whose box touches a tile but that covers no pixel centre is
+            // binned or culled depending on how coarse the tile test is, so only the
+            // sum is independent of the tile size (the pixels are, exactly).
+            CHECK(r.stats.trianglesCulled + r.stats.trianglesBinned ==
+                  ref.stats.trianglesCulled + ref.stats.trianglesBinned);
+            if (row.options.tileSize == 64) CHECK(r.stats.trianglesBinned == ref.stats.trianglesBinned);
+            CHECK(r.stats.fragmentsShaded == ref.stats.fragmentsShaded);
+            CHECK(r.stats.fragmentsWritten == ref.stats.fragmentsWritten);
+            if (row.options.arenaBytes < (1u << 20)) CHECK(r.stats.flushes > 0);
+            if (row.options.parallelSetupMinTriangles == 1) CHECK(r.stats.parallelDraws == r.stats.drawCalls);
+        }
+    }
+}
+
+TEST_CASE("Scheduling: a draw's state reaches a tile once per change", "[rasterizer][bin]") {
+    // One 64×64 tile. Draw A: 50 triangles; draw B: 1 triangle; draw A again
+    // (a new command, so a new state). Each draw sends its state to the tile
+    // once, however many of its triangles land there.
+    Target target(64, 64);
+    Rasterizer rast(RasterizerOptions{0});
+    std::vector<float> quad = rectPositions(4, 4, 60, 60, 64, 64);
+    std::vector<float> many;
+    for (int i = 0; i < 25; ++i) many.insert(many.end(), quad.begin(), quad.end()); // 50 triangles
+    rast.beginFrame(target.surfaces(), target.fullViewport());
+    DrawCommand a = makeDraw(many), b = makeDraw(quad);
+    rast.draw(a);
+    rast.draw(b);
+    rast.draw(a);
+    rast.finish();
+    CHECK(rast.stats().trianglesBinned == 102);
+    CHECK(rast.stats().stateCommands == 3);
+
+    // With 16×16 tiles the same frame covers 16 tiles: 3 states in each of the
+    // 16 tiles (the quad spans all of them).
+    RasterizerOptions small{0};
+    small.tileSize = 16;
+    Rasterizer rast16(small);
+    rast16.beginFrame(target.surfaces(), target.fullViewport());
+    rast16.draw(a);
+    rast16.draw(b);
+    rast16.draw(a);
+    rast16.finish();
+    CHECK(rast16.stats().stateCommands == 3 * 16);
+}
+
+TEST_CASE("Scheduling: bad tile sizes are refused", "[rasterizer][bin]") {
+    for (int tile : {0, 8, 24, 272, -16}) {
+        RasterizerOptions o{0};
+        o.tileSize = tile;
+        INFO("tile " << tile);
+        CHECK_THROWS_AS(Rasterizer(o), std::invalid_argument);
+    }
 }

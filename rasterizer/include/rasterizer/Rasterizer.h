@@ -15,6 +15,7 @@
 #include <rasterizer/Surface.h>
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <memory>
 
@@ -32,6 +33,23 @@ struct ClearParams {
     std::array<int, 4> scissor{0, 0, 0, 0}; ///< x, y, width, height; origin top-left
 };
 
+/// How a Rasterizer works; none of it changes a single output bit (the
+/// determinism tests render every combination and compare).
+struct RasterizerOptions {
+    /// 0 renders synchronously inside finish(); N > 0 starts N workers; a
+    /// negative value uses std::thread::hardware_concurrency().
+    int threads = -1;
+    /// Tile edge in pixels: a multiple of 16 in [16, 256].
+    int tileSize = TILE_SIZE;
+    /// Soft budget of one frame's recorded work (set-up primitives, states, bin
+    /// entries). When it is exceeded between primitives, what is binned is
+    /// rendered and the memory reused ("flush and restart", as llvmpipe does).
+    std::size_t arenaBytes = std::size_t{64} << 20;
+    /// Triangle draws at least this large are transformed and set up on the
+    /// worker threads (merged in submission order); smaller ones on the caller's.
+    int parallelSetupMinTriangles = 2048;
+};
+
 /// Counters of the last frame (reset by beginFrame()).
 struct FrameStats {
     std::uint64_t drawCalls = 0;
@@ -47,6 +65,9 @@ struct FrameStats {
     std::uint64_t binEntries = 0;         ///< (triangle, tile) pairs; a point or line segment is two triangles
     std::uint64_t fragmentsShaded = 0;    ///< covered pixels that reached the fragment stage
     std::uint64_t fragmentsWritten = 0;   ///< passed every test
+    std::uint64_t stateCommands = 0;      ///< SetState bin commands (a state reaches a tile once per change)
+    std::uint64_t flushes = 0;            ///< times the scene exceeded arenaBytes and was rendered early
+    std::uint64_t parallelDraws = 0;      ///< draws set up on the worker threads
 };
 
 class Rasterizer {
@@ -54,6 +75,8 @@ public:
     /// threads = 0 renders synchronously inside finish(); N > 0 starts N workers;
     /// a negative value uses std::thread::hardware_concurrency().
     explicit Rasterizer(int threads = -1);
+    /// Expects a valid tile size (see RasterizerOptions); throws std::invalid_argument.
+    explicit Rasterizer(const RasterizerOptions& options);
     ~Rasterizer();
     Rasterizer(const Rasterizer&) = delete;
     Rasterizer& operator=(const Rasterizer&) = delete;

@@ -6,9 +6,10 @@
 // valid until reset(). Not thread-safe (only the submitting thread allocates).
 //
 // Growth: when a block is full a new one is chained (the first blocks are kept
-// across frames, so a steady-state frame allocates nothing). The llvmpipe answer
-// ("flush and restart when the scene is full", STYLE.md §3.5) is not needed
-// while memory is plentiful; it would slot in behind allocate() returning null.
+// across frames, so a steady-state frame allocates nothing). Allocation never
+// fails; the llvmpipe answer to a full scene ("flush and restart", STYLE.md §3.5)
+// is the Rasterizer's: it compares bytesUsed() of the Scene's arenas with its
+// budget between primitives, renders what is binned and resets the arenas.
 #pragma once
 
 #include <cstddef>
@@ -52,6 +53,13 @@ public:
     void reset() noexcept {
         mCurrent = 0;
         mOffset = 0;
+    }
+
+    /// Bytes handed out since reset() (blocks passed over count whole).
+    std::size_t bytesUsed() const noexcept {
+        std::size_t total = 0;
+        for (std::size_t i = 0; i < mCurrent && i < mBlocks.size(); ++i) total += mBlocks[i].size;
+        return total + mOffset;
     }
 
     std::size_t bytesReserved() const noexcept {

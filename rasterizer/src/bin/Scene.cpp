@@ -5,31 +5,50 @@
 
 namespace tessera::rast {
 
-void Scene::begin(int width, int height) {
-    mArena.reset();
+void Scene::begin(int width, int height, int tileSize, int workerArenas) {
     mTextures.clear();
     mWidth = width;
     mHeight = height;
-    mTilesX = (width + TILE_SIZE - 1) / TILE_SIZE;
-    mTilesY = (height + TILE_SIZE - 1) / TILE_SIZE;
+    mTileSize = tileSize;
+    mTilesX = (width + tileSize - 1) / tileSize;
+    mTilesY = (height + tileSize - 1) / tileSize;
     mBins.resize(static_cast<std::size_t>(tileCount()));
-    clearBins();
+    mTileState.resize(static_cast<std::size_t>(tileCount()));
+    mWorkerArenas.resize(static_cast<std::size_t>(workerArenas));
+    mStateCommands = 0;
+    restart();
 }
 
 void Scene::clearBins() noexcept {
     for (std::vector<BinEntry>& b : mBins) b.clear();
+    // A tile's state lives in its bin: an empty bin has none, so the next
+    // triangle there must be preceded by a SetState again.
+    std::fill(mTileState.begin(), mTileState.end(), nullptr);
+    mBinBytes = 0;
+}
+
+void Scene::restart() noexcept {
+    clearBins();
+    mArena.reset();
+    for (Arena& a : mWorkerArenas) a.reset();
+}
+
+std::size_t Scene::bytesUsed() const noexcept {
+    std::size_t total = mArena.bytesUsed() + mBinBytes;
+    for (const Arena& a : mWorkerArenas) total += a.bytesUsed();
+    return total;
 }
 
 PixelRect Scene::tileRect(int tile) const noexcept {
     const int tx = tile % mTilesX, ty = tile / mTilesX;
-    return {tx * TILE_SIZE, ty * TILE_SIZE, std::min((tx + 1) * TILE_SIZE, mWidth) - 1,
-            std::min((ty + 1) * TILE_SIZE, mHeight) - 1};
+    return {tx * mTileSize, ty * mTileSize, std::min((tx + 1) * mTileSize, mWidth) - 1,
+            std::min((ty + 1) * mTileSize, mHeight) - 1};
 }
 
 int Scene::binTriangle(const SetupTriangle* tri) {
     const PixelRect& r = tri->bounds;
-    const int tx0 = r.x0 / TILE_SIZE, tx1 = r.x1 / TILE_SIZE;
-    const int ty0 = r.y0 / TILE_SIZE, ty1 = r.y1 / TILE_SIZE;
+    const int tx0 = r.x0 / mTileSize, tx1 = r.x1 / mTileSize;
+    const int ty0 = r.y0 / mTileSize, ty1 = r.y1 / mTileSize;
     const bool single = tx0 == tx1 && ty0 == ty1;
     int entries = 0;
     for (int ty = ty0; ty <= ty1; ++ty) {
@@ -50,7 +69,16 @@ int Scene::binTriangle(const SetupTriangle* tri) {
                 }
                 if (outside) continue;
             }
-            mBins[static_cast<std::size_t>(tile)].push_back({BinOp::Triangle, tri});
+            auto& bin = mBins[static_cast<std::size_t>(tile)];
+            const DrawState*& last = mTileState[static_cast<std::size_t>(tile)];
+            if (last != tri->draw) { // state only when it changes in this tile
+                bin.push_back({BinOp::SetState, tri->draw});
+                last = tri->draw;
+                ++mStateCommands;
+                mBinBytes += sizeof(BinEntry);
+            }
+            bin.push_back({BinOp::Triangle, tri});
+            mBinBytes += sizeof(BinEntry);
             ++entries;
         }
     }
@@ -61,9 +89,10 @@ int Scene::binClear(const ClearCommand* clear) {
     const PixelRect& r = clear->rect;
     if (r.empty()) return 0;
     int entries = 0;
-    for (int ty = r.y0 / TILE_SIZE; ty <= r.y1 / TILE_SIZE; ++ty)
-        for (int tx = r.x0 / TILE_SIZE; tx <= r.x1 / TILE_SIZE; ++tx) {
+    for (int ty = r.y0 / mTileSize; ty <= r.y1 / mTileSize; ++ty)
+        for (int tx = r.x0 / mTileSize; tx <= r.x1 / mTileSize; ++tx) {
             mBins[static_cast<std::size_t>(ty * mTilesX + tx)].push_back({BinOp::Clear, clear});
+            mBinBytes += sizeof(BinEntry);
             ++entries;
         }
     return entries;

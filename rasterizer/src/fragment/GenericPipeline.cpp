@@ -12,9 +12,8 @@
 
 namespace tessera::rast {
 
-void shadeQuadGeneric(const SetupTriangle& tri, const Surfaces& target, int x, int y,
+void shadeQuadGeneric(const SetupTriangle& tri, const DrawState& ds, const Surfaces& target, int x, int y,
                       const std::int64_t e[4][3], unsigned mask, FragmentCounters& counters) noexcept {
-    const DrawState& ds = *tri.draw;
     const PipelineState& st = ds.state;
     const int nv = ds.varyingCount;
     constexpr int MAX_VARYINGS = 4 + 3 * MAX_TEXTURE_UNITS + 1;

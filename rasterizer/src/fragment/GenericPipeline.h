@@ -28,7 +28,9 @@ struct alignas(64) FragmentCounters {
 /// Shades quad (x, y)…(x+1, y+1). `e[p][i]` is the unbiased value of edge i at
 /// pixel p (0 top-left, 1 top-right, 2 bottom-left, 3 bottom-right); bit p of
 /// `mask` says pixel p is covered (and inside target and scissor).
-void shadeQuadGeneric(const SetupTriangle& tri, const Surfaces& target, int x, int y,
+/// `state` is the draw state the tile's last SetState command carried (the
+/// same object as tri.draw; the tile reads it from its bin, not per triangle).
+void shadeQuadGeneric(const SetupTriangle& tri, const DrawState& state, const Surfaces& target, int x, int y,
                       const std::int64_t e[4][3], unsigned mask, FragmentCounters& counters) noexcept;
 
 } // namespace tessera::rast

@@ -26,8 +26,8 @@ void clearRect(const ClearCommand& cmd, const PixelRect& r, const Surfaces& targ
         clearDepthStencil(target, r.x0, r.y0, r.x1, r.y1, cmd.depth, cmd.depthValue, cmd.stencil, cmd.stencilValue);
 }
 
-void rasterizeTriangle(const SetupTriangle& tri, const PixelRect& tileRect, const Surfaces& target,
-                       FragmentCounters& counters) noexcept {
+void rasterizeTriangle(const SetupTriangle& tri, const DrawState& state, const PixelRect& tileRect,
+                       const Surfaces& target, FragmentCounters& counters) noexcept {
     const PixelRect r = intersect(tri.bounds, tileRect);
     if (r.empty()) return;
     // Coverage comes from the hierarchical traversal (TriangleTraversal.h); the
@@ -43,7 +43,7 @@ void rasterizeTriangle(const SetupTriangle& tri, const PixelRect& tileRect, cons
             e[2][k] = v + edge[k].b;
             e[3][k] = v + edge[k].a + edge[k].b;
         }
-        shadeQuadGeneric(tri, target, x, y, e, mask, counters);
+        shadeQuadGeneric(tri, state, target, x, y, e, mask, counters);
     });
 }
 
@@ -51,8 +51,12 @@ void rasterizeTriangle(const SetupTriangle& tri, const PixelRect& tileRect, cons
 
 void renderTile(const Scene& scene, int tile, const Surfaces& target, FragmentCounters& counters) noexcept {
     const PixelRect tileRect = scene.tileRect(tile);
+    const DrawState* state = nullptr; // set by the SetState that precedes any triangle
     for (const BinEntry& entry : scene.bin(tile)) {
         switch (entry.op) {
+        case BinOp::SetState:
+            state = static_cast<const DrawState*>(entry.data);
+            break;
         case BinOp::Clear: {
             const ClearCommand& cmd = *static_cast<const ClearCommand*>(entry.data);
             const PixelRect r = intersect(cmd.rect, tileRect);
@@ -60,7 +64,7 @@ void renderTile(const Scene& scene, int tile, const Surfaces& target, FragmentCo
             break;
         }
         case BinOp::Triangle:
-            rasterizeTriangle(*static_cast<const SetupTriangle*>(entry.data), tileRect, target, counters);
+            rasterizeTriangle(*static_cast<const SetupTriangle*>(entry.data), *state, tileRect, target, counters);
             break;
         }
     }

@@ -53,25 +53,31 @@ float clamp01(float v) noexcept { return v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f
 
 } // namespace
 
-const ShadedVertex* VertexProcessor::process(const DrawCommand& cmd,
-                                             const bool activeUnits[MAX_TEXTURE_UNITS]) {
+void VertexProcessor::begin(const DrawCommand& cmd, const bool activeUnits[MAX_TEXTURE_UNITS]) {
+    mCmd = &cmd;
+    for (int t = 0; t < MAX_TEXTURE_UNITS; ++t) mActive[t] = activeUnits[t];
+    const int count = cmd.vertices.vertexCount > 0 ? cmd.vertices.vertexCount : 0;
+    mVertices.resize(static_cast<std::size_t>(count));
+    if (cmd.state.lighting) {
+        prepareLighting(cmd.state, cmd.uniforms, mLighting);
+        normalMatrix(cmd.uniforms.modelView, mNormalMatrix);
+    }
+}
+
+void VertexProcessor::run(int first, int last) noexcept {
+    const DrawCommand& cmd = *mCmd;
     const VertexInput& in = cmd.vertices;
     const PipelineState& st = cmd.state;
     const Uniforms& u = cmd.uniforms;
-    const int count = in.vertexCount > 0 ? in.vertexCount : 0;
-    mVertices.resize(static_cast<std::size_t>(count));
+    const bool* activeUnits = mActive;
+    const auto& nm = mNormalMatrix;
 
     const bool lighting = st.lighting;
     const bool twoSided = lighting && st.twoSidedLighting;
-    float nm[3][3] = {};
-    if (lighting) {
-        prepareLighting(st, u, mLighting);
-        normalMatrix(u.modelView, nm);
-    }
     const float currentColor[4] = {u.color[0], u.color[1], u.color[2], u.color[3]};
     const float currentNormal[4] = {u.normal[0], u.normal[1], u.normal[2], 0.0f};
 
-    for (int i = 0; i < count; ++i) {
+    for (int i = first; i < last; ++i) {
         ShadedVertex& v = mVertices[static_cast<std::size_t>(i)];
         for (float& a : v.attr) a = 0.0f;
 
@@ -147,7 +153,6 @@ const ShadedVertex* VertexProcessor::process(const DrawCommand& cmd,
         const float ez = (eye[3] != 0.0f && eye[3] != 1.0f) ? eye[2] / eye[3] : eye[2];
         v.attr[ATTR_FOG_Z] = std::fabs(ez);
     }
-    return mVertices.data();
 }
 
 } // namespace tessera::rast
