@@ -1,11 +1,53 @@
 #!/usr/bin/env bash
 # One command for a fresh Debian 12 machine: install what is missing, build
-# (Release, warnings as errors) and run every test through CTest.
-#   scripts/test.sh [ctest arguments...]      e.g.  scripts/test.sh -R rasterizer
+# (warnings as errors) and run every test through CTest, in three builds:
+#   release  — Release, every test                          (build/release)
+#   asan     — AddressSanitizer + UBSan, every test          (build/asan)
+#   tsan     — ThreadSanitizer, the multithreaded tests      (build/tsan)
+#
+#   scripts/test.sh                 all three (what CI runs)
+#   scripts/test.sh --quick         the Release build only
+#   scripts/test.sh [--quick] -- ARGS   extra ctest arguments, e.g. -- -R rasterizer
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+quick=0
+ctest_args=()
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --quick) quick=1 ;;
+    --) shift; ctest_args=("$@"); break ;;
+    *) ctest_args+=("$1") ;;
+  esac
+  shift
+done
+
 "$root/scripts/install-deps.sh"
-"$root/scripts/build.sh"
-build="${TESSERA_BUILD_DIR:-$root/build/release}"
-cd "$build"
-ctest --output-on-failure --parallel "$(nproc)" --timeout 600 "$@"
+jobs="$(nproc)"
+
+run() { # name, ctest filter (may be empty), build targets (may be empty), cmake arguments...
+  local name="$1" filter="$2" targets="$3"; shift 3
+  local build="$root/build/$name"
+  echo "== $name: configure and build"
+  cmake -S "$root" -B "$build" -G Ninja -DTESSERA_WARNINGS_AS_ERRORS=ON "$@"
+  local t=()
+  [ -n "$targets" ] && t=(--target $targets)
+  cmake --build "$build" --parallel "$jobs" "${t[@]}"
+  echo "== $name: ctest"
+  local f=()
+  [ -n "$filter" ] && f=(-R "$filter")
+  (cd "$build" && ctest --output-on-failure --parallel "$jobs" --timeout 900 "${f[@]}" "${ctest_args[@]}")
+}
+
+run release "" "" -DCMAKE_BUILD_TYPE=Release
+if [ "$quick" -eq 0 ]; then
+  # halt_on_error: a sanitizer report fails the test that caused it.
+  export ASAN_OPTIONS="halt_on_error=1:detect_leaks=1" UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
+  # Sanitizer builds use -O1 -g: quick to compile, still fast enough to run.
+  san=(-DCMAKE_BUILD_TYPE=Debug "-DCMAKE_CXX_FLAGS_DEBUG=-O1 -g" -DTESSERA_BUILD_BENCHMARKS=OFF)
+  run asan "" "" "${san[@]}" -DTESSERA_ASAN=ON -DTESSERA_UBSAN=ON
+  # The tests that run the tile workers; the loaders are single-threaded and their
+  # uninstrumented dependencies (OpenImageIO) would only add noise.
+  export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1"
+  run tsan "rasterizer|render|stability" "rasterizer_tests render_tests stability_tests" \
+      "${san[@]}" -DTESSERA_TSAN=ON
+fi

@@ -186,8 +186,11 @@ TEST_CASE("GltfImporter: pbrMetallicRoughness follows the mapping's formula", "[
 }
 
 TEST_CASE("GltfImporter: .gltf and .glb of one asset import alike", "[loaders][gltf]") {
-    auto a = collect(*importGltf(data("triangle.gltf")).world);
-    auto b = collect(*importGltf(data("triangle.glb")).world);
+    // The results own the worlds; collect() keeps raw pointers into them.
+    const auto ra = importGltf(data("triangle.gltf"));
+    const auto rb = importGltf(data("triangle.glb"));
+    auto a = collect(*ra.world);
+    auto b = collect(*rb.world);
     REQUIRE(a.meshes.size() == 1);
     REQUIRE(b.meshes.size() == 1);
     CHECK(a.meshes[0]->getVertexBuffer()->getPositions()->toFloats() ==
