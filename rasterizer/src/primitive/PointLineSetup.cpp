@@ -10,12 +10,6 @@ namespace tessera::rast {
 
 namespace {
 
-/// floor(a / b) for b > 0.
-std::int64_t floorDiv(std::int64_t a, std::int64_t b) noexcept {
-    std::int64_t q = a / b;
-    if ((a % b != 0) && (a < 0)) --q;
-    return q;
-}
 
 /// Window position of a clipped vertex, snapped like TriangleSetup does.
 struct WindowVertex {
@@ -64,30 +58,15 @@ const SetupTriangle* setupFixed(const DrawState& ds, const PixelRect& clipRect, 
                                 const float* const var[3], const float flat[4], Arena& arena) noexcept {
     const std::int64_t area2 = (px[1] - px[0]) * (py[2] - py[0]) - (py[1] - py[0]) * (px[2] - px[0]);
     if (area2 == 0) return nullptr;
-    int order[3] = {0, 1, 2};
-    if (area2 < 0) std::swap(order[1], order[2]);
-    std::int64_t x[3], y[3];
-    for (int i = 0; i < 3; ++i) {
-        x[i] = px[order[i]];
-        y[i] = py[order[i]];
-    }
-    const std::int64_t minX = std::min({x[0], x[1], x[2]}), maxX = std::max({x[0], x[1], x[2]});
-    const std::int64_t minY = std::min({y[0], y[1], y[2]}), maxY = std::max({y[0], y[1], y[2]});
-    PixelRect box;
-    box.x0 = static_cast<int>(std::clamp<std::int64_t>(-floorDiv(FIXED_HALF - minX, FIXED_ONE), -1, MAX_TARGET_SIZE));
-    box.y0 = static_cast<int>(std::clamp<std::int64_t>(-floorDiv(FIXED_HALF - minY, FIXED_ONE), -1, MAX_TARGET_SIZE));
-    box.x1 = static_cast<int>(std::clamp<std::int64_t>(floorDiv(maxX - FIXED_HALF, FIXED_ONE), -2, MAX_TARGET_SIZE));
-    box.y1 = static_cast<int>(std::clamp<std::int64_t>(floorDiv(maxY - FIXED_HALF, FIXED_ONE), -2, MAX_TARGET_SIZE));
-    box = intersect(box, clipRect);
-    if (box.empty()) return nullptr;
+    OrientedTriangle ot;
+    if (!orientTriangle(px, py, area2, clipRect, ot)) return nullptr;
+    const int* order = ot.order;
 
     SetupTriangle* tri = arena.make<SetupTriangle>();
     tri->draw = &ds;
-    tri->bounds = box;
-    tri->edge[0] = makeEdge(x[1], y[1], x[2], y[2]);
-    tri->edge[1] = makeEdge(x[2], y[2], x[0], y[0]);
-    tri->edge[2] = makeEdge(x[0], y[0], x[1], y[1]);
-    tri->invArea2 = 1.0 / static_cast<double>(area2 < 0 ? -area2 : area2);
+    tri->bounds = ot.bounds;
+    for (int i = 0; i < 3; ++i) tri->edge[i] = ot.edge[i];
+    tri->invArea2 = ot.invArea2;
     tri->depthOffset = 0.0; // polygon offset applies to polygons only (§3.5.5)
     for (int c = 0; c < 4; ++c) tri->flatColor[c] = flat[c];
     const int n = ds.varyingCount;

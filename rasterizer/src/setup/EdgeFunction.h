@@ -61,6 +61,14 @@ inline constexpr double MAX_VERTEX_COORD_PX = 32768.0;
 static_assert(MAX_TARGET_SIZE <= 8192 && SUBPIXEL_BITS <= 8,
               "the int64 bounds above assume these limits; redo the table");
 
+/// floor(a / b) for b > 0 (C++ division truncates towards zero): pixel indices
+/// from fixed-point coordinates.
+constexpr std::int64_t floorDiv(std::int64_t a, std::int64_t b) noexcept {
+    std::int64_t q = a / b;
+    if ((a % b != 0) && (a < 0)) --q;
+    return q;
+}
+
 /// True when edge a→b of a positively oriented triangle is a top or left edge.
 constexpr bool isTopLeftEdge(std::int64_t dx, std::int64_t dy) noexcept {
     return dy < 0 || (dy == 0 && dx > 0);

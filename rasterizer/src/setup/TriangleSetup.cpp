@@ -14,12 +14,6 @@ namespace tessera::rast {
 
 namespace {
 
-/// floor(a / b) for b > 0 (C++ division truncates towards zero).
-std::int64_t floorDiv(std::int64_t a, std::int64_t b) noexcept {
-    std::int64_t q = a / b;
-    if ((a % b != 0) && (a < 0)) --q;
-    return q;
-}
 
 /// Snaps a window coordinate to the sub-pixel grid, round to nearest (ties up).
 std::int64_t snap(double v) noexcept {
@@ -79,6 +73,37 @@ ViewportTransform makeViewportTransform(const Viewport& viewport) noexcept {
     return vt;
 }
 
+bool orientTriangle(const std::int64_t fx[3], const std::int64_t fy[3], std::int64_t area2,
+                    const PixelRect& clipRect, OrientedTriangle& out) noexcept {
+    // Orient positively (EdgeFunction.h): swap vertices 1 and 2 when needed.
+    out.order[0] = 0;
+    out.order[1] = area2 < 0 ? 2 : 1;
+    out.order[2] = area2 < 0 ? 1 : 2;
+    std::int64_t x[3], y[3];
+    for (int i = 0; i < 3; ++i) {
+        x[i] = fx[out.order[i]];
+        y[i] = fy[out.order[i]];
+    }
+
+    // Bounding box of the pixel centres that can be covered: the centre of pixel
+    // p is 256·p + 128, so p ≥ ceil((min − 128)/256) and p ≤ floor((max − 128)/256).
+    const std::int64_t minX = std::min({x[0], x[1], x[2]}), maxX = std::max({x[0], x[1], x[2]});
+    const std::int64_t minY = std::min({y[0], y[1], y[2]}), maxY = std::max({y[0], y[1], y[2]});
+    PixelRect box;
+    box.x0 = static_cast<int>(std::clamp<std::int64_t>(-floorDiv(FIXED_HALF - minX, FIXED_ONE), -1, MAX_TARGET_SIZE));
+    box.y0 = static_cast<int>(std::clamp<std::int64_t>(-floorDiv(FIXED_HALF - minY, FIXED_ONE), -1, MAX_TARGET_SIZE));
+    box.x1 = static_cast<int>(std::clamp<std::int64_t>(floorDiv(maxX - FIXED_HALF, FIXED_ONE), -2, MAX_TARGET_SIZE));
+    box.y1 = static_cast<int>(std::clamp<std::int64_t>(floorDiv(maxY - FIXED_HALF, FIXED_ONE), -2, MAX_TARGET_SIZE));
+    out.bounds = intersect(box, clipRect);
+    if (out.bounds.empty()) return false;
+
+    out.edge[0] = makeEdge(x[1], y[1], x[2], y[2]);
+    out.edge[1] = makeEdge(x[2], y[2], x[0], y[0]);
+    out.edge[2] = makeEdge(x[0], y[0], x[1], y[1]);
+    out.invArea2 = 1.0 / static_cast<double>(area2 < 0 ? -area2 : area2);
+    return true;
+}
+
 const SetupTriangle* setupTriangle(const ViewportTransform& vt, const PixelRect& clipRect,
                                    const DrawState& draw, const ShadedVertex& v0,
                                    const ShadedVertex& v1, const ShadedVertex& v2,
@@ -117,38 +142,16 @@ const SetupTriangle* setupTriangle(const ViewportTransform& vt, const PixelRect&
     if (draw.state.cull == CullMode::Back && !frontFacing) return nullptr;
     if (draw.state.cull == CullMode::Front && frontFacing) return nullptr;
 
-    // Orient positively (EdgeFunction.h): swap vertices 1 and 2 when needed.
-    int order[3] = {0, 1, 2};
-    if (area2 < 0) std::swap(order[1], order[2]);
-    const std::int64_t posArea2 = area2 < 0 ? -area2 : area2;
-
-    std::int64_t x[3], y[3];
-    for (int i = 0; i < 3; ++i) {
-        x[i] = fx[order[i]];
-        y[i] = fy[order[i]];
-    }
-
-    // --- Bounding box of the pixel centres that can be covered -------------------
-    // Centre of pixel p is 256·p + 128, so p ≥ ceil((min − 128)/256) and
-    // p ≤ floor((max − 128)/256).
-    const std::int64_t minX = std::min({x[0], x[1], x[2]}), maxX = std::max({x[0], x[1], x[2]});
-    const std::int64_t minY = std::min({y[0], y[1], y[2]}), maxY = std::max({y[0], y[1], y[2]});
-    PixelRect box;
-    box.x0 = static_cast<int>(std::clamp<std::int64_t>(-floorDiv(FIXED_HALF - minX, FIXED_ONE), -1, MAX_TARGET_SIZE));
-    box.y0 = static_cast<int>(std::clamp<std::int64_t>(-floorDiv(FIXED_HALF - minY, FIXED_ONE), -1, MAX_TARGET_SIZE));
-    box.x1 = static_cast<int>(std::clamp<std::int64_t>(floorDiv(maxX - FIXED_HALF, FIXED_ONE), -2, MAX_TARGET_SIZE));
-    box.y1 = static_cast<int>(std::clamp<std::int64_t>(floorDiv(maxY - FIXED_HALF, FIXED_ONE), -2, MAX_TARGET_SIZE));
-    box = intersect(box, clipRect);
-    if (box.empty()) return nullptr;
+    OrientedTriangle ot;
+    if (!orientTriangle(fx, fy, area2, clipRect, ot)) return nullptr;
+    const int* order = ot.order;
 
     // --- Edges, depth, varyings ----------------------------------------------------
     SetupTriangle* tri = arena.make<SetupTriangle>();
     tri->draw = &draw;
-    tri->bounds = box;
-    tri->edge[0] = makeEdge(x[1], y[1], x[2], y[2]);
-    tri->edge[1] = makeEdge(x[2], y[2], x[0], y[0]);
-    tri->edge[2] = makeEdge(x[0], y[0], x[1], y[1]);
-    tri->invArea2 = 1.0 / static_cast<double>(posArea2);
+    tri->bounds = ot.bounds;
+    for (int i = 0; i < 3; ++i) tri->edge[i] = ot.edge[i];
+    tri->invArea2 = ot.invArea2;
     for (int i = 0; i < 3; ++i) {
         tri->z[i] = wz[order[i]];
         tri->invW[i] = invW[order[i]];

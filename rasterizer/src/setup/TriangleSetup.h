@@ -54,6 +54,21 @@ struct SetupTriangle {
     const float* varyings = nullptr; ///< 3 × draw->varyingCount floats, vertex-major
 };
 
+/// The fixed-point core shared by triangle, point and line setup: the vertex
+/// order that makes the doubled area positive, the candidate pixels (box of the
+/// pixel centres that can be covered, ∩ clipRect) and the three edge functions.
+struct OrientedTriangle {
+    int order[3] = {0, 1, 2}; ///< set-up vertex i is input vertex order[i]
+    PixelRect bounds;
+    EdgeFunction edge[3];
+    double invArea2 = 0;      ///< 1 / |2·area| in fixed² units
+};
+
+/// Orients the snapped triangle (fx, fy) of doubled signed area `area2` ≠ 0.
+/// Returns false when no candidate pixel remains inside clipRect.
+bool orientTriangle(const std::int64_t fx[3], const std::int64_t fy[3], std::int64_t area2,
+                    const PixelRect& clipRect, OrientedTriangle& out) noexcept;
+
 /// Sets up one triangle. `provoking` holds the front and back colours (8 floats)
 /// of the primitive's provoking vertex for flat shading. Returns null when the
 /// triangle is culled: zero area, facing culled, or no candidate pixel.
