@@ -35,6 +35,8 @@ struct SetupItem {
 /// Counters of one range of triangles, merged in submission order.
 struct SetupCounts {
     std::uint64_t submitted = 0, dropped = 0, clipped = 0, culledEarly = 0;
+    // Parallel binning only: filled where the tiles are found (setupTask).
+    std::uint64_t binEntries = 0, binned = 0, culledLate = 0;
 };
 
 /// Everything setupRange() reads; all of it is read-only while tasks run.
@@ -75,6 +77,9 @@ struct Rasterizer::Impl {
     int parallelTasks = 1, chunkTriangles = 1, groupFirst = 0, groupEnd = 0;
     std::vector<std::vector<SetupItem>> chunkItems;
     std::vector<SetupCounts> chunkCounts;
+    /// chunkTiles[chunk · tileCount + tile]: the chunk's triangles for that tile,
+    /// in submission order; merged into the bins tile by tile (mergeTask).
+    std::vector<std::vector<const SetupTriangle*>> chunkTiles;
 
     void draw(const DrawCommand& cmd);
     DrawState* makeDrawState(const DrawCommand& cmd);
@@ -84,6 +89,7 @@ struct Rasterizer::Impl {
     static void renderTask(void* self, int tile, int thread) noexcept;
     static void vertexTask(void* self, int task, int thread) noexcept;
     static void setupTask(void* self, int task, int thread) noexcept;
+    static void mergeTask(void* self, int tile, int thread) noexcept;
 };
 
 namespace {
@@ -273,9 +279,30 @@ void Rasterizer::Impl::setupTask(void* self, int task, int thread) noexcept {
     auto& out = impl.chunkItems[static_cast<std::size_t>(task)];
     out.clear();
     impl.chunkCounts[static_cast<std::size_t>(task)] = SetupCounts{};
-    if (k0 < k1)
-        setupRange(impl.job, k0, k1, impl.scene.workerArena(thread), out,
-                   impl.chunkCounts[static_cast<std::size_t>(task)]);
+    SetupCounts& counts = impl.chunkCounts[static_cast<std::size_t>(task)];
+    if (k0 < k1) setupRange(impl.job, k0, k1, impl.scene.workerArena(thread), out, counts);
+    // The binning half that needs no shared state: which tiles each triangle
+    // touches, collected per tile for this chunk (see Scene::tilesOf).
+    auto* perTile = impl.chunkTiles.data() + static_cast<std::size_t>(task) * impl.scene.tileCount();
+    for (std::size_t i = 0; i < out.size();) {
+        const int source = out[i].source;
+        int entries = 0;
+        for (; i < out.size() && out[i].source == source; ++i) entries += impl.scene.tilesOf(out[i].tri, perTile);
+        counts.binEntries += static_cast<std::uint64_t>(entries);
+        if (entries > 0) ++counts.binned;
+        else ++counts.culledLate;
+    }
+}
+
+void Rasterizer::Impl::mergeTask(void* self, int tile, int) noexcept {
+    // One tile, one thread: the chunks' lists in chunk (= submission) order.
+    Impl& impl = *static_cast<Impl*>(self);
+    const int tiles = impl.scene.tileCount();
+    for (int c = 0; c < impl.parallelTasks; ++c) {
+        auto& list = impl.chunkTiles[static_cast<std::size_t>(c) * tiles + tile];
+        for (const SetupTriangle* tri : list) impl.scene.appendToTile(tile, tri);
+        list.clear();
+    }
 }
 
 void Rasterizer::Impl::draw(const DrawCommand& cmd) {
@@ -291,8 +318,8 @@ void Rasterizer::Impl::draw(const DrawCommand& cmd) {
     for (int t = 0; t < MAX_TEXTURE_UNITS; ++t) active[t] = ds->textures[t] != nullptr;
     const int triangles = isPointOrLine(cmd.primitive) ? 0
                           : cmd.primitive == Primitive::Triangles ? n / 3 : n - 2;
-    // Large draws are transformed and set up on the workers; small ones are not
-    // worth waking them (the threshold is an option, see RasterizerOptions).
+    // Large draws are transformed, set up and binned on the workers; small ones
+    // are not worth waking them (the threshold is an option, RasterizerOptions).
     const bool parallel = executor.threadCount() >= 2 && triangles >= options.parallelSetupMinTriangles;
     vertexProcessor.begin(cmd, active);
     if (parallel) {
@@ -319,21 +346,33 @@ void Rasterizer::Impl::draw(const DrawCommand& cmd) {
     // the arenas, so the draw's state is copied into the fresh arena again.
     job = {&cmd, ds, verts, &transform, clipRect};
     const int tasks = parallel ? 4 * executor.threadCount() : 1;
+    parallelTasks = tasks;
     chunkTriangles = parallel ? 256 : SERIAL_GROUP;
     chunkItems.resize(static_cast<std::size_t>(tasks));
     chunkCounts.resize(static_cast<std::size_t>(tasks));
+    if (parallel) chunkTiles.resize(static_cast<std::size_t>(tasks) * static_cast<std::size_t>(scene.tileCount()));
     for (int k = 0; k < triangles; k += tasks * chunkTriangles) {
         groupFirst = k;
         groupEnd = std::min(triangles, k + tasks * chunkTriangles);
         if (parallel) {
+            // Setup and tile finding per chunk, then the bins per tile: both on
+            // the workers, in an order that equals binning one by one.
             executor.run(tasks, &Impl::setupTask, this);
+            for (const SetupCounts& c : chunkCounts) {
+                stats.trianglesSubmitted += c.submitted;
+                stats.trianglesDropped += c.dropped;
+                stats.trianglesClipped += c.clipped;
+                stats.trianglesCulled += c.culledEarly + c.culledLate;
+                stats.trianglesBinned += c.binned;
+                stats.binEntries += c.binEntries;
+            }
+            executor.run(scene.tileCount(), &Impl::mergeTask, this);
         } else {
             chunkItems[0].clear();
             chunkCounts[0] = SetupCounts{};
             setupRange(job, groupFirst, groupEnd, scene.arena(), chunkItems[0], chunkCounts[0]);
+            binItems(chunkItems[0], chunkCounts[0]);
         }
-        for (int t = 0; t < tasks; ++t)
-            binItems(chunkItems[static_cast<std::size_t>(t)], chunkCounts[static_cast<std::size_t>(t)]);
         if (groupEnd < triangles && scene.bytesUsed() > options.arenaBytes) {
             flush();
             job.ds = makeDrawState(cmd);

@@ -210,10 +210,15 @@ TEST_CASE("Scheduling: tile size, arena budget and parallel setup change no bit"
     }
     for (int tile : {16, 64}) {
         RasterizerOptions o{2};
-        o.parallelSetupMinTriangles = 1; // every draw set up on the workers
+        o.parallelSetupMinTriangles = 1; // every draw set up and binned on the workers
         o.tileSize = tile;
         o.arenaBytes = 32 << 10;
         rows.push_back({"parallel setup", o});
+    }
+    {
+        RasterizerOptions o{3};
+        o.parallelSetupMinTriangles = 1;
+        rows.push_back({"parallel setup, no flush", o});
     }
     for (std::uint32_t seed : {4u, 5u}) {
         INFO("seed " << seed);
@@ -239,6 +244,8 @@ TEST_CASE("Scheduling: tile size, arena budget and parallel setup change no bit"
             CHECK(r.stats.fragmentsShaded == ref.stats.fragmentsShaded);
             CHECK(r.stats.fragmentsWritten == ref.stats.fragmentsWritten);
             if (row.options.arenaBytes < (1u << 20)) CHECK(r.stats.flushes > 0);
+            // Same tiles and no flush: the very same SetState commands.
+            if (row.options.tileSize == 64 && r.stats.flushes == 0) CHECK(r.stats.stateCommands == ref.stats.stateCommands);
             if (row.options.parallelSetupMinTriangles == 1) CHECK(r.stats.parallelDraws == r.stats.drawCalls);
         }
     }

@@ -14,8 +14,8 @@ void Scene::begin(int width, int height, int tileSize, int workerArenas) {
     mTilesY = (height + tileSize - 1) / tileSize;
     mBins.resize(static_cast<std::size_t>(tileCount()));
     mTileState.resize(static_cast<std::size_t>(tileCount()));
+    mTileStateCommands.assign(static_cast<std::size_t>(tileCount()), 0);
     mWorkerArenas.resize(static_cast<std::size_t>(workerArenas));
-    mStateCommands = 0;
     restart();
 }
 
@@ -24,7 +24,6 @@ void Scene::clearBins() noexcept {
     // A tile's state lives in its bin: an empty bin has none, so the next
     // triangle there must be preceded by a SetState again.
     std::fill(mTileState.begin(), mTileState.end(), nullptr);
-    mBinBytes = 0;
 }
 
 void Scene::restart() noexcept {
@@ -33,8 +32,15 @@ void Scene::restart() noexcept {
     for (Arena& a : mWorkerArenas) a.reset();
 }
 
+std::uint64_t Scene::stateCommands() const noexcept {
+    std::uint64_t n = 0;
+    for (std::uint64_t c : mTileStateCommands) n += c;
+    return n;
+}
+
 std::size_t Scene::bytesUsed() const noexcept {
-    std::size_t total = mArena.bytesUsed() + mBinBytes;
+    std::size_t total = mArena.bytesUsed();
+    for (const auto& b : mBins) total += b.size() * sizeof(BinEntry);
     for (const Arena& a : mWorkerArenas) total += a.bytesUsed();
     return total;
 }
@@ -45,7 +51,7 @@ PixelRect Scene::tileRect(int tile) const noexcept {
             std::min((ty + 1) * mTileSize, mHeight) - 1};
 }
 
-int Scene::binTriangle(const SetupTriangle* tri) {
+template <class F> int Scene::forEachTile(const SetupTriangle* tri, F&& f) const {
     const PixelRect& r = tri->bounds;
     const int tx0 = r.x0 / mTileSize, tx1 = r.x1 / mTileSize;
     const int ty0 = r.y0 / mTileSize, ty1 = r.y1 / mTileSize;
@@ -69,20 +75,30 @@ int Scene::binTriangle(const SetupTriangle* tri) {
                 }
                 if (outside) continue;
             }
-            auto& bin = mBins[static_cast<std::size_t>(tile)];
-            const DrawState*& last = mTileState[static_cast<std::size_t>(tile)];
-            if (last != tri->draw) { // state only when it changes in this tile
-                bin.push_back({BinOp::SetState, tri->draw});
-                last = tri->draw;
-                ++mStateCommands;
-                mBinBytes += sizeof(BinEntry);
-            }
-            bin.push_back({BinOp::Triangle, tri});
-            mBinBytes += sizeof(BinEntry);
+            f(tile);
             ++entries;
         }
     }
     return entries;
+}
+
+int Scene::tilesOf(const SetupTriangle* tri, std::vector<const SetupTriangle*>* perTile) const {
+    return forEachTile(tri, [&](int tile) { perTile[tile].push_back(tri); });
+}
+
+void Scene::appendToTile(int tile, const SetupTriangle* tri) {
+    auto& bin = mBins[static_cast<std::size_t>(tile)];
+    const DrawState*& last = mTileState[static_cast<std::size_t>(tile)];
+    if (last != tri->draw) { // state only when it changes in this tile
+        bin.push_back({BinOp::SetState, tri->draw});
+        last = tri->draw;
+        ++mTileStateCommands[static_cast<std::size_t>(tile)];
+    }
+    bin.push_back({BinOp::Triangle, tri});
+}
+
+int Scene::binTriangle(const SetupTriangle* tri) {
+    return forEachTile(tri, [&](int tile) { appendToTile(tile, tri); });
 }
 
 int Scene::binClear(const ClearCommand* clear) {
@@ -92,7 +108,6 @@ int Scene::binClear(const ClearCommand* clear) {
     for (int ty = r.y0 / mTileSize; ty <= r.y1 / mTileSize; ++ty)
         for (int tx = r.x0 / mTileSize; tx <= r.x1 / mTileSize; ++tx) {
             mBins[static_cast<std::size_t>(ty * mTilesX + tx)].push_back({BinOp::Clear, clear});
-            mBinBytes += sizeof(BinEntry);
             ++entries;
         }
     return entries;

@@ -66,12 +66,19 @@ public:
     /// Bytes allocated since begin()/restart() in every arena, bins included.
     std::size_t bytesUsed() const noexcept;
     /// SetState commands emitted since begin() (a statistic).
-    std::uint64_t stateCommands() const noexcept { return mStateCommands; }
+    std::uint64_t stateCommands() const noexcept;
     void keepAlive(const std::shared_ptr<const Texture>& texture) { mTextures.push_back(texture); }
 
     /// Appends the triangle to the bins of the tiles it may cover; returns the
     /// number of bins it went into (0: it touches no tile at all).
     int binTriangle(const SetupTriangle* tri);
+
+    // Binning in two halves, for parallel setup (Rasterizer::draw): any thread
+    // may find a triangle's tiles (read-only), collecting it into perTile[tile]
+    // (an array of tileCount() lists of its own); then each tile's lists are
+    // appended in submission order, one thread per tile at a time.
+    int tilesOf(const SetupTriangle* tri, std::vector<const SetupTriangle*>* perTile) const;
+    void appendToTile(int tile, const SetupTriangle* tri);
     int binClear(const ClearCommand* clear);
 
     int tileCount() const noexcept { return mTilesX * mTilesY; }
@@ -80,12 +87,13 @@ public:
     const std::vector<BinEntry>& bin(int tile) const noexcept { return mBins[static_cast<std::size_t>(tile)]; }
 
 private:
+    template <class F> int forEachTile(const SetupTriangle* tri, F&& f) const;
+
     Arena mArena;
     std::vector<Arena> mWorkerArenas;
     std::vector<std::vector<BinEntry>> mBins; // capacity kept across frames
-    std::vector<const DrawState*> mTileState; // last SetState sent to each tile
-    std::size_t mBinBytes = 0;                // bin entries appended since the last restart
-    std::uint64_t mStateCommands = 0;
+    std::vector<const DrawState*> mTileState;       // last SetState sent to each tile
+    std::vector<std::uint64_t> mTileStateCommands;  // per tile, so tiles may bin in parallel
     int mTileSize = TILE_SIZE;
     std::vector<std::shared_ptr<const Texture>> mTextures;
     int mWidth = 0, mHeight = 0, mTilesX = 0, mTilesY = 0;
