@@ -144,6 +144,17 @@ DrawState* Rasterizer::Impl::makeDrawState(const DrawCommand& cmd) {
     const bool hasDepth = surfaces.depth.values != nullptr;
     ds->depthTest = hasDepth && st.depthTest;
     ds->depthWrite = hasDepth && st.depthWrite;
+    // §4.1.5: without a stencil buffer the stencil test always passes (is off).
+    const DepthFormat df = surfaces.depth.format;
+    const bool hasStencil = hasDepth && (df == DepthFormat::D24S8 ||
+                                         (df == DepthFormat::D32FS8 && surfaces.stencil.values != nullptr));
+    ds->stencilTest = hasStencil && st.stencil.enabled;
+    for (int f = 0; f < 2; ++f) {
+        const Uniforms::StencilValues& v = u.stencil[static_cast<std::size_t>(f)];
+        ds->stencilRef[f] = static_cast<std::uint8_t>(v.ref < 0 ? 0 : (v.ref > 255 ? 255 : v.ref));
+        ds->stencilValueMask[f] = v.valueMask;
+        ds->stencilWriteMask[f] = v.writeMask;
+    }
     ds->depthFormat = surfaces.depth.format;
     // User clip planes (§2.11), eye space, only the enabled ones.
     ds->clipPlanes.mask = st.clipPlaneMask & ((1u << MAX_CLIP_PLANES) - 1);

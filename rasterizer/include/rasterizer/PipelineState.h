@@ -44,6 +44,25 @@ enum class TexWrap : std::uint8_t { Repeat, ClampToEdge, MirroredRepeat };
 
 enum class FogMode : std::uint8_t { None, Linear, Exp, Exp2 };
 
+/// Stencil operations (§4.1.5; INCR_WRAP and DECR_WRAP from OES_stencil_wrap).
+enum class StencilOp : std::uint8_t { Keep, Zero, Replace, Incr, Decr, IncrWrap, DecrWrap, Invert };
+
+/// One face's stencil test: the compare function and what to write when the
+/// stencil test fails, the depth test fails, or both pass.
+struct StencilFaceState {
+    CompareFunc func = CompareFunc::Always;
+    StencilOp fail = StencilOp::Keep, depthFail = StencilOp::Keep, depthPass = StencilOp::Keep;
+};
+
+/// The stencil test with separate front and back faces (as M3G 2.0's Stencil
+/// and GL 2.0's glStencilFuncSeparate; GLES 1.1 has one set for both). Points
+/// and lines are front-facing. Needs a stencil plane (D24S8 or D32FS8 with a
+/// StencilSurface); without one the test is off (§4.1.5).
+struct StencilState {
+    bool enabled = false;
+    StencilFaceState front{}, back{};
+};
+
 struct BlendState {
     bool enabled = false;
     BlendFactor srcColor = BlendFactor::One, dstColor = BlendFactor::Zero;
@@ -91,6 +110,7 @@ struct PipelineState {
     // Per-fragment operations, in GLES order (§4.1)
     bool scissorTest = false;
     CompareFunc alphaFunc = CompareFunc::Always;
+    StencilState stencil{};
     bool depthTest = true;
     CompareFunc depthFunc = CompareFunc::LEqual;
     bool depthWrite = true;            ///< M3G: writes depth even when depthTest is false

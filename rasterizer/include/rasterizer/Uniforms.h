@@ -8,6 +8,7 @@
 #include <rasterizer/Texture.h>
 
 #include <array>
+#include <cstdint>
 #include <memory>
 
 namespace tessera::rast {
@@ -56,6 +57,12 @@ struct Uniforms {
 
     // Fragment operations
     float alphaRef = 0.0f;             ///< clamped to [0, 1]
+    /// Stencil reference (clamped to [0, 255]) and masks, [0] front, [1] back.
+    struct StencilValues {
+        int ref = 0;
+        std::uint8_t valueMask = 0xFF, writeMask = 0xFF;
+    };
+    std::array<StencilValues, 2> stencil{};
     Vec4 blendColor{0, 0, 0, 0};
     std::array<int, 4> scissor{0, 0, 0, 0}; ///< x, y, width, height; origin top-left
 

@@ -35,6 +35,10 @@ struct DrawState {
     std::uint8_t alphaRef = 0;                  ///< alphaRef clamped and quantized (§4.1.4)
     float blendColor[4] = {};                   ///< clamped to [0, 1]
     bool depthTest = false;                     ///< state.depthTest && a depth plane exists
+    bool stencilTest = false;                   ///< state.stencil.enabled && a stencil plane exists
+    std::uint8_t stencilRef[2] = {};            ///< front, back: ref clamped to [0, 255]
+    std::uint8_t stencilValueMask[2] = {0xFF, 0xFF};
+    std::uint8_t stencilWriteMask[2] = {0xFF, 0xFF};
     bool depthWrite = false;                    ///< state.depthWrite && a depth plane exists
     DepthFormat depthFormat = DepthFormat::D32F; ///< the target's (polygon offset unit r)
     UserClipPlanes clipPlanes;                  ///< enabled user planes (§2.11), eye space

@@ -3,8 +3,8 @@
 // the clear of a rectangle, and the polygon-offset unit r of each format.
 // Called by GenericPipeline (depth test/write, on worker threads, pixels of the
 // caller's tile only), TileRasterizer (clears) and TriangleSetup (polygon offset).
-// Stencil *testing* is not here (a later issue): only the plane, its format and
-// its clear.
+// The stencil plane's load, masked store and operations live here too; the
+// stencil *test* itself is sequenced by GenericPipeline (alpha → stencil → depth).
 //
 // Quantization (GLES 1.1 §2.11.1 and §4.1.5: window z in [0, 1] is converted to
 // the buffer's fixed-point representation, z_b = round(z·(2^n − 1))): the
@@ -28,6 +28,7 @@
 
 #include "fragment/stages/CompareFunc.h"
 
+#include <rasterizer/PipelineState.h>
 #include <rasterizer/Surface.h>
 
 #include <cmath>
@@ -78,6 +79,47 @@ inline bool depthTestWrite(const DepthSurface& d, int px, int py, double z, Comp
         return true;
     }
     }
+}
+
+/// The stencil value at (px, py): D24S8's low byte or D32FS8's separate plane.
+/// Expects a format with stencil (DrawState::stencilTest guarantees it).
+inline std::uint8_t loadStencil(const Surfaces& t, int px, int py) noexcept {
+    if (t.depth.format == DepthFormat::D24S8) {
+        const std::size_t i = static_cast<std::size_t>(py) * t.depth.rowStride + static_cast<std::size_t>(px);
+        return static_cast<std::uint8_t>(static_cast<const std::uint32_t*>(t.depth.values)[i] & 0xFFu);
+    }
+    return t.stencil.values[static_cast<std::size_t>(py) * t.stencil.rowStride + static_cast<std::size_t>(px)];
+}
+
+/// Writes the bits of `value` selected by `writeMask` (§4.2.2, glStencilMask);
+/// D24S8's depth bits are kept.
+inline void storeStencil(const Surfaces& t, int px, int py, std::uint8_t value, std::uint8_t writeMask) noexcept {
+    if (writeMask == 0) return;
+    if (t.depth.format == DepthFormat::D24S8) {
+        const std::size_t i = static_cast<std::size_t>(py) * t.depth.rowStride + static_cast<std::size_t>(px);
+        std::uint32_t& w = static_cast<std::uint32_t*>(t.depth.values)[i];
+        const std::uint32_t old = w & 0xFFu;
+        w = (w & ~0xFFu) | ((old & ~std::uint32_t{writeMask}) | (value & writeMask));
+        return;
+    }
+    std::uint8_t& s = t.stencil.values[static_cast<std::size_t>(py) * t.stencil.rowStride + static_cast<std::size_t>(px)];
+    s = static_cast<std::uint8_t>((s & ~writeMask) | (value & writeMask));
+}
+
+/// The new stencil value of operation `op` on stored value `s` (§4.1.5): INCR and
+/// DECR saturate at 255 and 0, the _WRAP forms wrap modulo 256, INVERT flips bits.
+inline std::uint8_t applyStencilOp(StencilOp op, std::uint8_t s, std::uint8_t ref) noexcept {
+    switch (op) {
+    case StencilOp::Keep: return s;
+    case StencilOp::Zero: return 0;
+    case StencilOp::Replace: return ref;
+    case StencilOp::Incr: return s == 255 ? 255 : static_cast<std::uint8_t>(s + 1);
+    case StencilOp::Decr: return s == 0 ? 0 : static_cast<std::uint8_t>(s - 1);
+    case StencilOp::IncrWrap: return static_cast<std::uint8_t>(s + 1);
+    case StencilOp::DecrWrap: return static_cast<std::uint8_t>(s - 1);
+    case StencilOp::Invert: return static_cast<std::uint8_t>(~s);
+    }
+    return s;
 }
 
 /// Reads the stored depth at (px, py) back as window z in [0, 1].

@@ -103,13 +103,38 @@ void shadeQuadGeneric(const SetupTriangle& tri, const DrawState& ds, const Surfa
         if (st.alphaFunc != CompareFunc::Always && !compare(st.alphaFunc, toUnorm8(c[3]), ds.alphaRef))
             continue;
 
-        // Depth test (§4.1.5). M3G's rule: depth is written when depthWrite is
-        // set even if the test is disabled; without a depth plane neither happens.
-        // The depth is clamped and quantized to the plane's format first, so the
-        // compare is between stored values (format/DepthStencil.h).
-        if ((ds.depthTest || ds.depthWrite) &&
-            !depthTestWrite(target.depth, px, py, depth[p], st.depthFunc, ds.depthTest, ds.depthWrite))
+        // Stencil test (§4.1.5), then the depth test: the stencil value is
+        // updated by the face's fail, depth-fail or depth-pass operation, with
+        // the write mask. (ref & mask) func (stored & mask); a disabled or absent
+        // depth test counts as passed.
+        if (ds.stencilTest) {
+            const int f = tri.backFacing ? 1 : 0;
+            const StencilFaceState& face = tri.backFacing ? st.stencil.back : st.stencil.front;
+            const std::uint8_t stored = loadStencil(target, px, py);
+            const std::uint8_t valueMask = ds.stencilValueMask[f], ref = ds.stencilRef[f];
+            StencilOp op = face.depthPass;
+            bool pass = compare(face.func, static_cast<std::uint8_t>(ref & valueMask),
+                                static_cast<std::uint8_t>(stored & valueMask));
+            if (!pass) {
+                op = face.fail;
+            } else if (ds.depthTest &&
+                       !depthTestWrite(target.depth, px, py, depth[p], st.depthFunc, true, false)) {
+                op = face.depthFail;
+                pass = false;
+            }
+            if (op != StencilOp::Keep)
+                storeStencil(target, px, py, applyStencilOp(op, stored, ref), ds.stencilWriteMask[f]);
+            if (!pass) continue;
+            // Passed both: write depth (M3G: even with the depth test off).
+            if (ds.depthWrite) depthTestWrite(target.depth, px, py, depth[p], st.depthFunc, false, true);
+        } else if ((ds.depthTest || ds.depthWrite) &&
+                   !depthTestWrite(target.depth, px, py, depth[p], st.depthFunc, ds.depthTest, ds.depthWrite)) {
+            // Depth test (§4.1.5). M3G's rule: depth is written when depthWrite is
+            // set even if the test is disabled; without a depth plane neither
+            // happens. The depth is clamped and quantized to the plane's format
+            // first, so the compare is between stored values (format/DepthStencil.h).
             continue;
+        }
 
         ++written;
         if (!anyColorWrite) continue;

@@ -149,6 +149,7 @@ const SetupTriangle* setupTriangle(const ViewportTransform& vt, const PixelRect&
     // --- Edges, depth, varyings ----------------------------------------------------
     SetupTriangle* tri = arena.make<SetupTriangle>();
     tri->draw = &draw;
+    tri->backFacing = !frontFacing;
     tri->bounds = ot.bounds;
     for (int i = 0; i < 3; ++i) tri->edge[i] = ot.edge[i];
     tri->invArea2 = ot.invArea2;

@@ -51,6 +51,7 @@ struct SetupTriangle {
     double depthOffset = 0;         ///< glPolygonOffset, §3.5.5
     float invW[3] = {};             ///< 1 / w_clip per vertex
     float flatColor[4] = {};        ///< colour when shading is flat (provoking vertex)
+    bool backFacing = false;        ///< selects the back stencil state; points and lines are front
     const float* varyings = nullptr; ///< 3 × draw->varyingCount floats, vertex-major
 };
 
