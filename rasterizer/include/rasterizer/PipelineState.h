@@ -44,6 +44,13 @@ enum class TexWrap : std::uint8_t { Repeat, ClampToEdge, MirroredRepeat };
 
 enum class FogMode : std::uint8_t { None, Linear, Exp, Exp2 };
 
+/// The 16 logical operations of §4.1.9 (glLogicOp), on the colour buffer's bits:
+/// s is the fragment's colour converted to the buffer's format, d the stored one.
+enum class LogicOp : std::uint8_t {
+    Clear, And, AndReverse, Copy, AndInverted, Noop, Xor, Or,
+    Nor, Equiv, Invert, OrReverse, CopyInverted, OrInverted, Nand, Set
+};
+
 /// Stencil operations (§4.1.5; INCR_WRAP and DECR_WRAP from OES_stencil_wrap).
 enum class StencilOp : std::uint8_t { Keep, Zero, Replace, Incr, Decr, IncrWrap, DecrWrap, Invert };
 
@@ -115,6 +122,10 @@ struct PipelineState {
     CompareFunc depthFunc = CompareFunc::LEqual;
     bool depthWrite = true;            ///< M3G: writes depth even when depthTest is false
     BlendState blend{};
+    /// GL_COLOR_LOGIC_OP: when enabled it replaces blending (§4.1.9: "if the logic
+    /// operation is enabled … blending is ignored"). Copy is the same as off.
+    bool logicOpEnabled = false;
+    LogicOp logicOp = LogicOp::Copy;
     std::array<bool, 4> colorWriteMask{true, true, true, true}; ///< R, G, B, A
 };
 

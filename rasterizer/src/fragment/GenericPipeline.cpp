@@ -139,9 +139,15 @@ void shadeQuadGeneric(const SetupTriangle& tri, const DrawState& ds, const Surfa
         ++written;
         if (!anyColorWrite) continue;
 
-        // Blending (§4.1.7) and the colour write mask (§4.2.2).
+        // Logic op (§4.1.9) or blending (§4.1.7), then the colour write mask (§4.2.2).
         std::uint8_t* dst = target.color.pixels + static_cast<std::size_t>(py) * target.color.rowStride +
                             static_cast<std::size_t>(px) * 4;
+        if (st.logicOpEnabled) { // §4.1.9: replaces blending, on the stored bits
+            for (int k = 0; k < 4; ++k)
+                if (st.colorWriteMask[static_cast<std::size_t>(k)])
+                    dst[k] = applyLogicOp(st.logicOp, toUnorm8(c[k]), dst[k]);
+            continue;
+        }
         float out[4];
         if (st.blend.enabled) {
             float s[4], d[4];

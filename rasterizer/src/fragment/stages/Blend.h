@@ -9,6 +9,8 @@
 // the colour write mask.
 #pragma once
 
+#include <cstdint>
+
 #include <rasterizer/PipelineState.h>
 
 namespace tessera::rast {
@@ -58,6 +60,30 @@ inline void applyBlend(const BlendState& b, const float s[4], const float d[4], 
                                 blendFactor(b.dstColor, ch, s, d, k));
     out[3] = blendEquation(b.alphaEquation, s[3], blendFactor(b.srcAlpha, 3, s, d, k), d[3],
                            blendFactor(b.dstAlpha, 3, s, d, k));
+}
+
+/// §4.1.9 logical operation of source s and destination d (8-bit values).
+inline std::uint8_t applyLogicOp(LogicOp op, std::uint8_t s, std::uint8_t d) noexcept {
+    unsigned r = 0;
+    switch (op) {
+    case LogicOp::Clear: r = 0; break;
+    case LogicOp::And: r = s & d; break;
+    case LogicOp::AndReverse: r = s & ~unsigned(d); break;
+    case LogicOp::Copy: r = s; break;
+    case LogicOp::AndInverted: r = ~unsigned(s) & d; break;
+    case LogicOp::Noop: r = d; break;
+    case LogicOp::Xor: r = s ^ d; break;
+    case LogicOp::Or: r = s | d; break;
+    case LogicOp::Nor: r = ~(unsigned(s) | d); break;
+    case LogicOp::Equiv: r = ~(unsigned(s) ^ d); break;
+    case LogicOp::Invert: r = ~unsigned(d); break;
+    case LogicOp::OrReverse: r = s | ~unsigned(d); break;
+    case LogicOp::CopyInverted: r = ~unsigned(s); break;
+    case LogicOp::OrInverted: r = ~unsigned(s) | d; break;
+    case LogicOp::Nand: r = ~(unsigned(s) & d); break;
+    case LogicOp::Set: r = 0xFF; break;
+    }
+    return static_cast<std::uint8_t>(r & 0xFFu);
 }
 
 } // namespace tessera::rast
