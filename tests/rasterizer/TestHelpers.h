@@ -3,6 +3,8 @@
 // space (identity matrices). Public rasterizer API only.
 #pragma once
 
+#include "support/DrawBuilders.h"
+
 #include <rasterizer/Rasterizer.h>
 
 #include <cstdint>
@@ -46,19 +48,7 @@ struct Target {
     }
 };
 
-/// Clip-space (x, y, z, w) positions → a DrawCommand with every default state
-/// except: no culling, no depth test or write, lighting off.
-inline DrawCommand makeDraw(const std::vector<float>& positions4, Primitive prim = Primitive::Triangles) {
-    DrawCommand cmd;
-    cmd.state.cull = CullMode::None;
-    cmd.state.depthTest = false;
-    cmd.state.depthWrite = false;
-    cmd.vertices.vertexCount = static_cast<int>(positions4.size() / 4);
-    cmd.vertices.position = {positions4.data(), 4, 0};
-    cmd.primitive = prim;
-    cmd.indexCount = cmd.vertices.vertexCount;
-    return cmd;
-}
+using tessera::test::makeDraw; // support/DrawBuilders.h
 
 /// Window position (pixels, y down, origin top-left) → clip-space x, y for a
 /// full-target viewport with w = 1.

@@ -4,6 +4,7 @@
 // rasterizer (support/ReferenceRasterizer.h). Public APIs only.
 #pragma once
 
+#include "support/DrawBuilders.h"
 #include "support/ReferenceRasterizer.h"
 
 #include <rasterizer/Rasterizer.h>
@@ -56,19 +57,7 @@ inline Viewport fullViewport(int w = W, int h = H) {
     return v;
 }
 
-/// Positions (4 floats per vertex) → a draw with no culling, no depth test or
-/// write, no lighting; the caller keeps `positions` alive until draw().
-inline DrawCommand makeDraw(const std::vector<float>& positions, Primitive prim = Primitive::Triangles) {
-    DrawCommand cmd;
-    cmd.state.cull = CullMode::None;
-    cmd.state.depthTest = false;
-    cmd.state.depthWrite = false;
-    cmd.vertices.vertexCount = static_cast<int>(positions.size() / 4);
-    cmd.vertices.position = {positions.data(), 4, 0};
-    cmd.primitive = prim;
-    cmd.indexCount = cmd.vertices.vertexCount;
-    return cmd;
-}
+using tessera::test::makeDraw; // support/DrawBuilders.h
 
 /// Additive blending (ONE, ONE) at 1/255 per triangle: the red byte counts coverage.
 inline void makeAdditive(DrawCommand& cmd) {
