@@ -11,7 +11,11 @@ add_library(tessera_rasterizer
   src/bin/Scene.cpp
   src/raster/TileExecutor.cpp
   src/raster/TileRasterizer.cpp
-  src/fragment/GenericPipeline.cpp
+  src/fragment/FragmentKey.cpp
+  src/fragment/ProgramCache.cpp
+  src/fragment/programs/Generic.cpp
+  src/fragment/programs/FastUntextured.cpp
+  src/fragment/programs/FastTextured.cpp
   src/format/DepthStencil.cpp
   src/primitive/PointLineSetup.cpp
 )

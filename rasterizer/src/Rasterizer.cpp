@@ -7,6 +7,8 @@
 
 #include "bin/Scene.h"
 #include "detail/FloatMode.h"
+#include "format/ColorPixel.h"
+#include "fragment/ProgramCache.h"
 #include "fragment/stages/ColorConvert.h"
 #include "raster/TileExecutor.h"
 #include "raster/TileRasterizer.h"
@@ -51,7 +53,8 @@ struct SetupJob {
 } // namespace
 
 struct Rasterizer::Impl {
-    explicit Impl(const RasterizerOptions& o) : options(o), executor(o.threads) {
+    explicit Impl(const RasterizerOptions& o)
+        : options(o), executor(o.threads), programs(o.fastFragmentPrograms) {
         counters.resize(static_cast<std::size_t>(executor.threadCount() > 0 ? executor.threadCount() : 1));
     }
 
@@ -60,6 +63,7 @@ struct Rasterizer::Impl {
 
     RasterizerOptions options;
     TileExecutor executor;
+    ProgramCache programs; // lives as long as the draw states that point into it
     Scene scene;
     VertexProcessor vertexProcessor;
     std::vector<FragmentCounters> counters; // one per worker (index 0 when synchronous)
@@ -161,6 +165,13 @@ DrawState* Rasterizer::Impl::makeDrawState(const DrawCommand& cmd) {
     for (int i = 0; i < MAX_CLIP_PLANES; ++i)
         for (int k = 0; k < 4; ++k)
             ds->clipPlanes.plane[i][k] = u.clipPlanes[static_cast<std::size_t>(i)][static_cast<std::size_t>(k)];
+
+    // The fragment program: canonical key → cached program (fragment/ProgramCache.h).
+    ds->key = makeFragmentKey(*ds, surfaces);
+    ds->program = &programs.get(ds->key);
+    bool mask[4];
+    for (int c = 0; c < 4; ++c) mask[c] = st.colorWriteMask[static_cast<std::size_t>(c)];
+    ds->colorWriteBits = writeBits(colorLayout(surfaces.color.format), mask);
     return ds;
 }
 
@@ -448,12 +459,13 @@ void Rasterizer::clear(const ClearParams& params) {
     cmd->depth = params.depth;
     for (int c = 0; c < 4; ++c) {
         cmd->colorMask[c] = params.colorWriteMask[static_cast<std::size_t>(c)];
-        cmd->colorValue[c] = toUnorm8(params.colorValue[static_cast<std::size_t>(c)]);
+        cmd->colorValue[c] = params.colorValue[static_cast<std::size_t>(c)];
     }
     const float z = params.depthValue;
     cmd->depthValue = z > 0.0f ? (z < 1.0f ? z : 1.0f) : 0.0f; // glClearDepthf clamps
     cmd->stencil = params.stencil;
     cmd->stencilValue = params.stencilValue;
+    cmd->dither = params.dither;
     d.scene.binClear(cmd);
 }
 

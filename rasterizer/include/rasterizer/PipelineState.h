@@ -127,6 +127,11 @@ struct PipelineState {
     bool logicOpEnabled = false;
     LogicOp logicOp = LogicOp::Copy;
     std::array<bool, 4> colorWriteMask{true, true, true, true}; ///< R, G, B, A
+    /// GL_DITHER (§4.1.8): an ordered 4×4 dither picks, per channel, one of the
+    /// two representable values nearest the colour. Off (the default here, unlike
+    /// GL's initial state, as M3G's DITHER hint is off unless asked for): rounded to
+    /// nearest, so the result never depends on the pixel's position.
+    bool dither = false;
 };
 
 } // namespace tessera::rast

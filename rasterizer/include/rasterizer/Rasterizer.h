@@ -29,6 +29,7 @@ struct ClearParams {
     float depthValue = 1.0f;          ///< clamped to [0, 1], then quantized to the depth format
     std::uint8_t stencilValue = 0;
     std::array<bool, 4> colorWriteMask{true, true, true, true};
+    bool dither = false;              ///< dither the clear colour (GL applies dithering to clears)
     bool scissorTest = false;
     std::array<int, 4> scissor{0, 0, 0, 0}; ///< x, y, width, height; origin top-left
 };
@@ -48,6 +49,10 @@ struct RasterizerOptions {
     /// Triangle draws at least this large are transformed and set up on the
     /// worker threads (merged in submission order); smaller ones on the caller's.
     int parallelSetupMinTriangles = 2048;
+    /// Fragment programs: the fast template instances where a draw's key has one,
+    /// else the generic path. false runs the generic path for every draw (to
+    /// measure the fast ones, and to test that they are bit-identical).
+    bool fastFragmentPrograms = true;
 };
 
 /// Counters of the last frame (reset by beginFrame()).

@@ -12,10 +12,44 @@
 
 namespace tessera::rast {
 
-/// Colour plane: RGBA, 8 bits per channel, bytes in R, G, B, A order.
+/// Storage of the colour plane. The fragment colour is clamped to [0, 1] and
+/// converted to each channel's b bits as round(c·(2^b − 1)) (§2.13.9), or with
+/// dithering to one of the two nearest representable values (§4.1.8).
+///
+/// | format   | bytes | layout                                              | reads as         |
+/// |----------|-------|-----------------------------------------------------|------------------|
+/// | RGBA8    | 4     | bytes R, G, B, A                                    | (R, G, B, A)     |
+/// | RGB8     | 3     | bytes R, G, B                                       | (R, G, B, 1)     |
+/// | RGB565   | 2     | native uint16, R 15–11, G 10–5, B 4–0 (GL_UNSIGNED_SHORT_5_6_5)   | (R, G, B, 1) |
+/// | RGBA4444 | 2     | native uint16, R 15–12, G 11–8, B 7–4, A 3–0 (…_4_4_4_4)          | (R, G, B, A) |
+/// | RGBA5551 | 2     | native uint16, R 15–11, G 10–6, B 5–1, A 0 (…_5_5_5_1)            | (R, G, B, A) |
+/// | L8       | 1     | luminance, written from the fragment's R            | (L, L, L, 1)     |
+/// | A8       | 1     | alpha                                               | (0, 0, 0, A)     |
+///
+/// "Reads as" is what blending sees as the destination (a missing alpha is 1,
+/// missing colour 0, as GL treats a buffer without those bits). The colour write
+/// mask's R governs L8's luminance, its A governs A8.
+enum class ColorFormat : std::uint8_t { RGBA8, RGB8, RGB565, RGBA4444, RGBA5551, L8, A8 };
+
+/// Bytes per pixel of `format` (the table above).
+constexpr int bytesPerPixel(ColorFormat format) noexcept {
+    switch (format) {
+    case ColorFormat::RGBA8: return 4;
+    case ColorFormat::RGB8: return 3;
+    case ColorFormat::RGB565:
+    case ColorFormat::RGBA4444:
+    case ColorFormat::RGBA5551: return 2;
+    case ColorFormat::L8:
+    case ColorFormat::A8: return 1;
+    }
+    return 4;
+}
+
+/// Colour plane in `format`; rows of width · bytesPerPixel(format) bytes or more.
 struct ColorSurface {
     std::uint8_t* pixels = nullptr; ///< null: no colour plane
     std::size_t rowStride = 0;      ///< bytes between rows
+    ColorFormat format = ColorFormat::RGBA8;
 };
 
 /// Storage of the depth (and stencil) plane (§2.11.1, §4.1.5). Fragment depth and

@@ -1,11 +1,12 @@
 // DrawState: everything the back end needs from one DrawCommand after draw()
 // has returned, copied into the frame arena (Scene) so that the caller's command
 // may die. Setup fills it once per draw; every set-up triangle of the draw points
-// at it; the fragment stage (GenericPipeline) reads it on the worker threads.
+// at it; the fragment program (fragment/FragmentProgram.h) reads it on the worker threads.
 // Trivially destructible by design: textures are held as raw pointers, kept alive
 // by the shared_ptr copies Scene holds until the next beginFrame().
 #pragma once
 
+#include "fragment/FragmentKey.h"
 #include "vertex/Clipper.h"
 
 #include <rasterizer/PipelineState.h>
@@ -16,6 +17,8 @@
 #include <type_traits>
 
 namespace tessera::rast {
+
+struct FragmentProgram;
 
 struct DrawState {
     PipelineState state;                        ///< copied verbatim
@@ -43,6 +46,11 @@ struct DrawState {
     DepthFormat depthFormat = DepthFormat::D32F; ///< the target's (polygon offset unit r)
     UserClipPlanes clipPlanes;                  ///< enabled user planes (§2.11), eye space
     int activeUnits = 0;                        ///< count of units with a texture
+
+    // --- The fragment program (fragment/ProgramCache.h) ------------------------
+    FragmentKey key;                            ///< canonical; what the program may assume
+    const FragmentProgram* program = nullptr;   ///< owned by the Rasterizer's ProgramCache
+    std::uint32_t colorWriteBits = 0;           ///< raw bits the colour write mask lets through
 };
 static_assert(std::is_trivially_destructible_v<DrawState>);
 static_assert(std::is_trivially_copyable_v<PipelineState>);

@@ -38,7 +38,8 @@ struct ClearCommand {
     bool color = false;
     bool depth = false;
     bool colorMask[4] = {true, true, true, true};
-    std::uint8_t colorValue[4] = {};
+    float colorValue[4] = {};        ///< converted to the colour format per tile (TileRasterizer)
+    bool dither = false;
     float depthValue = 1.0f;
     bool stencil = false;            ///< D24S8 low byte / D32FS8 stencil plane
     std::uint8_t stencilValue = 0;

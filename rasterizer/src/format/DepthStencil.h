@@ -1,10 +1,11 @@
 // DepthStencil: the storage formats of the depth/stencil plane (Surface.h,
 // DepthFormat) — quantization of window z, the per-pixel depth test and write,
 // the clear of a rectangle, and the polygon-offset unit r of each format.
-// Called by GenericPipeline (depth test/write, on worker threads, pixels of the
-// caller's tile only), TileRasterizer (clears) and TriangleSetup (polygon offset).
+// Called by the fragment programs (fragment/FragmentProgram.h: depth test and
+// write, on worker threads, pixels of the caller's tile only), TileRasterizer
+// (clears) and TriangleSetup (polygon offset).
 // The stencil plane's load, masked store and operations live here too; the
-// stencil *test* itself is sequenced by GenericPipeline (alpha → stencil → depth).
+// stencil *test* itself is sequenced by the fragment program (alpha → stencil → depth).
 //
 // Quantization (GLES 1.1 §2.11.1 and §4.1.5: window z in [0, 1] is converted to
 // the buffer's fixed-point representation, z_b = round(z·(2^n − 1))): the

@@ -1,9 +1,8 @@
 // Tile rendering (see TileRasterizer.h).
 #include "raster/TileRasterizer.h"
 
+#include "format/ColorPixel.h"
 #include "format/DepthStencil.h"
-
-#include "raster/TriangleTraversal.h"
 
 #include <algorithm>
 
@@ -13,11 +12,18 @@ namespace {
 
 void clearRect(const ClearCommand& cmd, const PixelRect& r, const Surfaces& target) noexcept {
     if (cmd.color && target.color.pixels) {
+        // The clear colour converted to the format (format/ColorPixel.h); with
+        // dithering per pixel, else once. Only the write mask's bits change.
+        const ColorLayout l = colorLayout(target.color.format);
+        const std::uint32_t bits = writeBits(l, cmd.colorMask);
+        const std::uint32_t flat = packColor(l, cmd.colorValue, ditherThreshold(false, 0, 0));
         for (int y = r.y0; y <= r.y1; ++y) {
             std::uint8_t* row = target.color.pixels + static_cast<std::size_t>(y) * target.color.rowStride;
-            for (int x = r.x0; x <= r.x1; ++x)
-                for (int c = 0; c < 4; ++c)
-                    if (cmd.colorMask[c]) row[static_cast<std::size_t>(x) * 4 + static_cast<std::size_t>(c)] = cmd.colorValue[c];
+            for (int x = r.x0; x <= r.x1; ++x) {
+                std::uint8_t* p = row + static_cast<std::size_t>(x) * static_cast<std::size_t>(l.bytes);
+                const std::uint32_t v = cmd.dither ? packColor(l, cmd.colorValue, ditherThreshold(true, x, y)) : flat;
+                storeRaw(l, p, maskedStore(loadRaw(l, p), v, bits));
+            }
         }
     }
     // Depth quantized to the plane's format; stencil in D24S8's low byte or the
@@ -29,22 +35,7 @@ void clearRect(const ClearCommand& cmd, const PixelRect& r, const Surfaces& targ
 void rasterizeTriangle(const SetupTriangle& tri, const DrawState& state, const PixelRect& tileRect,
                        const Surfaces& target, FragmentCounters& counters) noexcept {
     const PixelRect r = intersect(tri.bounds, tileRect);
-    if (r.empty()) return;
-    // Coverage comes from the hierarchical traversal (TriangleTraversal.h); the
-    // fragment stage gets the exact int64 edge values of the quad's four pixels
-    // as its barycentrics, so shading does not depend on how coverage was found.
-    const EdgeFunction(&edge)[3] = tri.edge;
-    traverseTriangle(edge, edgesFitInt32(edge), r, [&](int x, int y, unsigned mask) {
-        std::int64_t e[4][3];
-        for (int k = 0; k < 3; ++k) {
-            const std::int64_t v = edge[k].at(x, y);
-            e[0][k] = v;
-            e[1][k] = v + edge[k].a;
-            e[2][k] = v + edge[k].b;
-            e[3][k] = v + edge[k].a + edge[k].b;
-        }
-        shadeQuadGeneric(tri, state, target, x, y, e, mask, counters);
-    });
+    if (!r.empty()) state.program->rasterize(tri, state, r, target, counters);
 }
 
 } // namespace

@@ -1,6 +1,6 @@
 // Sampler: texel fetch and filtering for one texture unit (GLES 1.1 §3.7.7):
 // wrap modes, NEAREST / LINEAR, mipmap level selection and the two-level blend.
-// Called per fragment by GenericPipeline with coordinates already divided by q
+// Called per fragment by the fragment programs with coordinates already divided by q
 // and λ already computed from the quad's derivatives (computeLod). Pure
 // function of its inputs; does no texture environment (that is TexEnv.h).
 #pragma once

@@ -1,11 +1,11 @@
 // Blending (GLES 1.1 §4.1.7 with OES_blend_subtract / blend_func_separate /
 // blend_equation_separate and the constant colour of GL 1.4): combines the
-// fragment colour S with the destination D read from the RGBA8 surface as
-// unorm. Colour and alpha use separate factors and equations:
+// fragment colour S with the destination D as the colour format reads it
+// (format/ColorPixel.h). Colour and alpha use separate factors and equations:
 //     ADD  s·S + d·D,  SUBTRACT s·S − d·D,  REVERSE_SUBTRACT d·D − s·S,
 //     MIN  min(S, D),  MAX max(S, D)   (MIN/MAX ignore the factors)
 // SRC_ALPHA_SATURATE is (f, f, f, 1) with f = min(As, 1 − Ad). The result is
-// clamped to [0, 1] before conversion. Called by GenericPipeline last, before
+// clamped to [0, 1] before conversion. Called by the fragment program last, before
 // the colour write mask.
 #pragma once
 
@@ -62,28 +62,30 @@ inline void applyBlend(const BlendState& b, const float s[4], const float d[4], 
                            blendFactor(b.dstAlpha, 3, s, d, k));
 }
 
-/// §4.1.9 logical operation of source s and destination d (8-bit values).
-inline std::uint8_t applyLogicOp(LogicOp op, std::uint8_t s, std::uint8_t d) noexcept {
-    unsigned r = 0;
+/// §4.1.9 logical operation of source s and destination d: raw pixels in the
+/// colour format (the ops are bitwise, so whole words are per-channel ops).
+/// Bits outside the format's channels are garbage; the store masks them.
+inline std::uint32_t applyLogicOp(LogicOp op, std::uint32_t s, std::uint32_t d) noexcept {
+    std::uint32_t r = 0;
     switch (op) {
     case LogicOp::Clear: r = 0; break;
     case LogicOp::And: r = s & d; break;
-    case LogicOp::AndReverse: r = s & ~unsigned(d); break;
+    case LogicOp::AndReverse: r = s & ~d; break;
     case LogicOp::Copy: r = s; break;
-    case LogicOp::AndInverted: r = ~unsigned(s) & d; break;
+    case LogicOp::AndInverted: r = ~s & d; break;
     case LogicOp::Noop: r = d; break;
     case LogicOp::Xor: r = s ^ d; break;
     case LogicOp::Or: r = s | d; break;
-    case LogicOp::Nor: r = ~(unsigned(s) | d); break;
-    case LogicOp::Equiv: r = ~(unsigned(s) ^ d); break;
-    case LogicOp::Invert: r = ~unsigned(d); break;
-    case LogicOp::OrReverse: r = s | ~unsigned(d); break;
-    case LogicOp::CopyInverted: r = ~unsigned(s); break;
-    case LogicOp::OrInverted: r = ~unsigned(s) | d; break;
-    case LogicOp::Nand: r = ~(unsigned(s) & d); break;
-    case LogicOp::Set: r = 0xFF; break;
+    case LogicOp::Nor: r = ~(s | d); break;
+    case LogicOp::Equiv: r = ~(s ^ d); break;
+    case LogicOp::Invert: r = ~d; break;
+    case LogicOp::OrReverse: r = s | ~d; break;
+    case LogicOp::CopyInverted: r = ~s; break;
+    case LogicOp::OrInverted: r = ~s | d; break;
+    case LogicOp::Nand: r = ~(s & d); break;
+    case LogicOp::Set: r = ~0u; break;
     }
-    return static_cast<std::uint8_t>(r & 0xFFu);
+    return r;
 }
 
 } // namespace tessera::rast

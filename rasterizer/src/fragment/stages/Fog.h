@@ -6,7 +6,7 @@
 //   * LINEAR with start == end: no fog nearer than end, full fog at and beyond;
 //   * d = 0 gives f = 1 exactly (no fog); a huge d gives f = 0 exactly;
 //   * a NaN product (d = ∞ at z = 0) counts as distance 0: no fog. Never NaN.
-// Called by GenericPipeline after the texture environment.
+// Called by the fragment programs (fragment/FragmentProgram.h) after the texture environment.
 #pragma once
 
 #include <rasterizer/PipelineState.h>

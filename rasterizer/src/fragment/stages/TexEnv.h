@@ -1,7 +1,7 @@
 // Texture environment (GLES 1.1 §3.7.12, tables 3.15 and 3.16): combines the
 // incoming fragment colour Cp/Ap with the filtered texel Cs/As of one unit
 // according to the unit's mode and the texture's base format. Called by
-// GenericPipeline once per enabled unit, in unit order. Texels arrive as RGBA
+// the fragment programs once per enabled unit, in unit order. Texels arrive as RGBA
 // with luminance replicated in RGB (Texture.h), so Lt = R.
 //
 // | format | REPLACE     | MODULATE      | DECAL               | BLEND                     | ADD            |

@@ -1,0 +1,114 @@
+// The canonical fragment key (see FragmentKey.h for the folding rules).
+#include "fragment/FragmentKey.h"
+
+#include "bin/DrawState.h"
+#include "format/ColorPixel.h"
+
+#include <cstring>
+#include <type_traits>
+
+namespace tessera::rast {
+
+namespace {
+
+constexpr std::uint8_t u8(auto e) noexcept { return static_cast<std::uint8_t>(e); }
+
+/// A face's stencil state that can change nothing: passes always and writes nothing.
+bool inertFace(const StencilFaceState& f, std::uint8_t writeMask) noexcept {
+    if (f.func != CompareFunc::Always) return false;
+    if (writeMask == 0) return true;
+    // Func ALWAYS never takes the fail operation; depth-fail and depth-pass remain.
+    return f.depthFail == StencilOp::Keep && f.depthPass == StencilOp::Keep;
+}
+
+} // namespace
+
+std::size_t FragmentKeyHash::operator()(const FragmentKey& k) const noexcept {
+    // FNV-1a over the bytes; the key has no padding (all members are bytes).
+    static_assert(std::has_unique_object_representations_v<FragmentKey>, "FragmentKey must stay padding-free");
+    unsigned char bytes[sizeof(FragmentKey)];
+    std::memcpy(bytes, &k, sizeof bytes);
+    std::uint64_t h = 1469598103934665603ull;
+    for (unsigned char b : bytes) h = (h ^ b) * 1099511628211ull;
+    return static_cast<std::size_t>(h);
+}
+
+FragmentKey makeFragmentKey(const DrawState& ds, const Surfaces& target) noexcept {
+    const PipelineState& st = ds.state;
+    FragmentKey k;
+
+    // Colour out: a plane and at least one of its channels enabled.
+    if (target.color.pixels) {
+        const ColorLayout l = colorLayout(target.color.format);
+        std::uint8_t mask = 0;
+        for (int ch = 0; ch < 4; ++ch)
+            if (st.colorWriteMask[static_cast<std::size_t>(ch)] && l.bits[ch]) mask |= u8(1u << ch);
+        if (mask) {
+            k.colorFormat = u8(target.color.format);
+            k.colorMask = mask;
+        }
+    }
+    if (st.alphaFunc != CompareFunc::Always) k.alphaFunc = u8(st.alphaFunc);
+    k.color = k.hasColor() || k.alphaTest();
+
+    if (k.color) {
+        k.smooth = ds.colorOffset >= 0;
+        for (int u = 0; u < MAX_TEXTURE_UNITS; ++u)
+            if (ds.texOffset[u] >= 0) k.texEnv[u] = u8(st.textureUnits[static_cast<std::size_t>(u)].envMode);
+        k.perspective = st.perspectiveCorrection && ds.varyingCount > 0;
+    }
+    if (k.hasColor()) {
+        // Fog changes colour only, never alpha (§3.8).
+        if (ds.fogOffset >= 0) k.fog = u8(st.fog);
+        k.dither = st.dither;
+        if (st.logicOpEnabled && st.logicOp != LogicOp::Copy) {
+            k.logicOp = u8(st.logicOp);
+        } else if (st.logicOpEnabled) {
+            // COPY: the source as it is, no blending (§4.1.9).
+        } else if (st.blend.enabled) {
+            const BlendState& b = st.blend;
+            const bool identity = b.srcColor == BlendFactor::One && b.dstColor == BlendFactor::Zero &&
+                                  b.srcAlpha == BlendFactor::One && b.dstAlpha == BlendFactor::Zero &&
+                                  b.colorEquation == BlendEquation::Add && b.alphaEquation == BlendEquation::Add;
+            if (!identity) {
+                const bool colorMinMax = b.colorEquation == BlendEquation::Min || b.colorEquation == BlendEquation::Max;
+                const bool alphaMinMax = b.alphaEquation == BlendEquation::Min || b.alphaEquation == BlendEquation::Max;
+                k.blend[0] = colorMinMax ? FragmentKey::NONE : u8(b.srcColor);
+                k.blend[1] = colorMinMax ? FragmentKey::NONE : u8(b.dstColor);
+                k.blend[2] = alphaMinMax ? FragmentKey::NONE : u8(b.srcAlpha);
+                k.blend[3] = alphaMinMax ? FragmentKey::NONE : u8(b.dstAlpha);
+                k.blend[4] = u8(b.colorEquation);
+                k.blend[5] = u8(b.alphaEquation);
+            }
+        }
+    }
+
+    if (ds.stencilTest && !(inertFace(st.stencil.front, ds.stencilWriteMask[0]) &&
+                            inertFace(st.stencil.back, ds.stencilWriteMask[1])))
+        k.stencil = true;
+    if (ds.depthTest && st.depthFunc != CompareFunc::Always) k.depthFunc = u8(st.depthFunc);
+    k.depthWrite = ds.depthWrite;
+    if (k.stencil || k.depthTest() || k.depthWrite) k.depthFormat = u8(target.depth.format);
+    return k;
+}
+
+std::string stageList(const FragmentKey& k) {
+    static constexpr const char* ENV[] = {"replace", "modulate", "decal", "blend", "add"};
+    static constexpr const char* FOG[] = {"none", "linear", "exp", "exp2"};
+    static constexpr const char* FORMAT[] = {"rgba8", "rgb8", "rgb565", "rgba4444", "rgba5551", "l8", "a8"};
+    std::string s = "interpolate";
+    for (int u = 0; u < MAX_TEXTURE_UNITS; ++u)
+        if (k.textured(u)) s += " texture" + std::to_string(u) + ":" + ENV[k.texEnv[u]];
+    if (k.fog) s += std::string(" fog:") + FOG[k.fog];
+    if (k.alphaTest()) s += " alphatest";
+    if (k.stencil) s += " stencil";
+    if (k.depthTest()) s += " depth";
+    if (k.depthWrite) s += " depthwrite";
+    if (k.blending()) s += " blend";
+    if (k.dither) s += " dither";
+    if (k.logic()) s += " logicop";
+    if (k.hasColor()) s += std::string(" colorwrite:") + FORMAT[k.colorFormat];
+    return s;
+}
+
+} // namespace tessera::rast

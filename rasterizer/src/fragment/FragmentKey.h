@@ -1,0 +1,75 @@
+// FragmentKey: the canonical description of what a draw's fragment stage does,
+// made once per draw from its PipelineState and the target's planes. Two states
+// that must produce the same pixels get the same key: everything that cannot
+// change a result is folded away (STYLE.md §5, as llvmpipe's lp_fragment_shader
+// variant keys do), e.g.
+//
+//   - an absent colour plane, or a write mask with none of the format's
+//     channels, drops colour: no blending, logic op, dither or fog, and no
+//     texturing or colour unless the alpha test reads them;
+//   - a depth test with ALWAYS is no test (the write is kept: M3G's rule);
+//   - a stencil test that can neither fail nor write is no test;
+//   - ALWAYS as alpha function, COPY as logic op, and blending with
+//     ONE, ZERO, ADD for colour and alpha, are off; a logic op turns blending
+//     off (§4.1.9); MIN and MAX ignore their factors (stored as NONE).
+//
+// The key selects the fragment program (ProgramCache) and names its stages.
+#pragma once
+
+#include <rasterizer/Limits.h>
+#include <rasterizer/PipelineState.h>
+#include <rasterizer/Surface.h>
+
+#include <compare>
+#include <cstddef>
+#include <cstdint>
+#include <string>
+
+namespace tessera::rast {
+
+struct DrawState;
+
+struct FragmentKey {
+    static constexpr std::uint8_t NONE = 0xFF;
+
+    std::uint8_t colorFormat = NONE;  ///< ColorFormat, NONE: no colour written
+    std::uint8_t colorMask = 0;       ///< bit ch: channel ch written (format's channels only)
+    bool dither = false;
+    bool color = false;               ///< the primary colour is needed (colour out or alpha test)
+    bool smooth = false;              ///< interpolated colour (else the provoking vertex's)
+    bool perspective = false;         ///< perspective-correct varyings
+    std::uint8_t texEnv[MAX_TEXTURE_UNITS] = {NONE, NONE, NONE, NONE}; ///< TexEnvMode per active unit
+    std::uint8_t fog = 0;             ///< FogMode (None = 0)
+    std::uint8_t alphaFunc = NONE;    ///< CompareFunc; NONE: no alpha test
+    bool stencil = false;
+    std::uint8_t depthFunc = NONE;    ///< CompareFunc; NONE: no depth test
+    bool depthWrite = false;
+    std::uint8_t depthFormat = NONE;  ///< DepthFormat, when depth or stencil is used
+    /// srcColor, dstColor, srcAlpha, dstAlpha (BlendFactor), colorEq, alphaEq
+    /// (BlendEquation); all NONE: no blending.
+    std::uint8_t blend[6] = {NONE, NONE, NONE, NONE, NONE, NONE};
+    std::uint8_t logicOp = NONE;      ///< LogicOp; NONE: off
+
+    bool operator==(const FragmentKey&) const = default;
+
+    bool hasColor() const noexcept { return colorFormat != NONE; }
+    bool blending() const noexcept { return blend[4] != NONE; }
+    bool textured(int unit) const noexcept { return texEnv[unit] != NONE; }
+    bool depthTest() const noexcept { return depthFunc != NONE; }
+    bool alphaTest() const noexcept { return alphaFunc != NONE; }
+    bool logic() const noexcept { return logicOp != NONE; }
+};
+
+struct FragmentKeyHash {
+    std::size_t operator()(const FragmentKey& k) const noexcept;
+};
+
+/// The canonical key of a draw (its DrawState's planes and state, already
+/// reduced to what the target has).
+FragmentKey makeFragmentKey(const DrawState& ds, const Surfaces& target) noexcept;
+
+/// Stages a program with this key runs, in pipeline order, e.g.
+/// "interpolate texture0:modulate alphatest depth depthwrite blend colorwrite:rgba8".
+std::string stageList(const FragmentKey& k);
+
+} // namespace tessera::rast

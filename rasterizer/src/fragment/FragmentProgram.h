@@ -1,0 +1,254 @@
+// FragmentProgram: the code that scans one triangle over a tile and shades its
+// pixels, chosen per draw by its FragmentKey (ProgramCache.h).
+//
+// Every program is an instance of one template, rasterizeWith<Spec>: the Spec
+// answers each of the key's questions ("is there a depth test?", "which colour
+// format?"). The generic Spec reads the answers from the draw's key at run time
+// and so covers every state; a fast Spec (FastPrograms.h) answers with
+// constants, so the compiler drops the stages the state does not call for and
+// the branches of those it does. Both run the same statements on the same
+// values, so a fast instance is bit-identical to the generic path by
+// construction — and tests/rasterizer/FragmentProgramTest.cpp checks it.
+//
+// Stages, in GLES 1.1 order (§3.7–§4.1): interpolation (perspective-correct
+// varyings, screen-linear depth) → texture environment per unit (TexEnv.h) →
+// fog (Fog.h) → [scissor: already in the coverage mask] → alpha test →
+// stencil test → depth test and write → blending (Blend.h) → dithering and
+// conversion to the colour format (format/ColorPixel.h) → logic op → colour
+// write mask → store.
+#pragma once
+
+#include "fragment/FragmentKey.h"
+#include "fragment/stages/Blend.h"
+#include "fragment/stages/ColorConvert.h"
+#include "fragment/stages/CompareFunc.h"
+#include "fragment/stages/Fog.h"
+#include "fragment/stages/TexEnv.h"
+#include "format/ColorPixel.h"
+#include "format/DepthStencil.h"
+#include "raster/TriangleTraversal.h"
+#include "setup/TriangleSetup.h"
+#include "texture/Sampler.h"
+
+#include <rasterizer/Surface.h>
+
+#include <cstdint>
+#include <vector>
+
+namespace tessera::rast {
+
+/// Per-thread fragment counters, merged by the Rasterizer in finish(). Padded
+/// to a cache line so workers never share one.
+struct alignas(64) FragmentCounters {
+    std::uint64_t shaded = 0;  ///< covered pixels entering the fragment stage
+    std::uint64_t written = 0; ///< fragments that passed every test
+};
+
+/// Scans `tri` over r (inside one tile) and shades the covered pixels.
+using RasterizeFn = void (*)(const SetupTriangle& tri, const DrawState& ds, const PixelRect& r,
+                             const Surfaces& target, FragmentCounters& counters);
+
+struct FragmentProgram {
+    FragmentKey key;
+    RasterizeFn rasterize = nullptr;
+    const char* instance = "generic"; ///< the template instance that runs it
+};
+
+/// The Spec of the generic path: every answer from the key.
+struct GenericSpec {
+    static ColorFormat format(const FragmentKey& k) noexcept { return static_cast<ColorFormat>(k.colorFormat); }
+    static bool colorOut(const FragmentKey& k) noexcept { return k.hasColor(); }
+    static bool color(const FragmentKey& k) noexcept { return k.color; }
+    static bool smooth(const FragmentKey& k) noexcept { return k.smooth; }
+    static bool perspective(const FragmentKey& k) noexcept { return k.perspective; }
+    static bool textured(const FragmentKey& k, int u) noexcept { return k.textured(u); }
+    static TexEnvMode envMode(const FragmentKey& k, int u) noexcept { return static_cast<TexEnvMode>(k.texEnv[u]); }
+    static FogMode fog(const FragmentKey& k) noexcept { return static_cast<FogMode>(k.fog); }
+    static bool alphaTest(const FragmentKey& k) noexcept { return k.alphaTest(); }
+    static bool stencil(const FragmentKey& k) noexcept { return k.stencil; }
+    static bool depthTest(const FragmentKey& k) noexcept { return k.depthTest(); }
+    static bool depthWrite(const FragmentKey& k) noexcept { return k.depthWrite; }
+    static bool blend(const FragmentKey& k) noexcept { return k.blending(); }
+    static bool dither(const FragmentKey& k) noexcept { return k.dither; }
+    static bool logicOp(const FragmentKey& k) noexcept { return k.logic(); }
+    static bool fullMask(const FragmentKey&) noexcept { return false; }
+};
+
+/// Shades quad (x, y)…(x+1, y+1). `e[p][i]` is the unbiased value of edge i at
+/// pixel p (0 top-left, 1 top-right, 2 bottom-left, 3 bottom-right); bit p of
+/// `mask` says pixel p is covered (and inside target and scissor).
+template <class Spec>
+inline void shadeQuad(const SetupTriangle& tri, const DrawState& ds, const Surfaces& target, int x, int y,
+                      const std::int64_t e[4][3], unsigned mask, FragmentCounters& counters) noexcept {
+    const FragmentKey& key = ds.key;
+    const PipelineState& st = ds.state;
+    const int nv = ds.varyingCount;
+    constexpr int MAX_VARYINGS = 4 + 3 * MAX_TEXTURE_UNITS + 1;
+    static_assert(MAX_VARYINGS <= 32);
+
+    // --- Interpolation for all four pixels (helpers included) --------------------
+    // Screen barycentrics λ_i = E_i / (2·area) are exact ratios of integers.
+    // Depth is linear in screen space (§3.5.1); other attributes use
+    // b_i = λ_i/w_i / Σ λ_j/w_j (perspective-correct, §3.5.1 eq. 3.7) unless
+    // perspective correction is off.
+    const bool needDepth = Spec::stencil(key) || Spec::depthTest(key) || Spec::depthWrite(key);
+    double depth[4] = {};
+    float var[4][MAX_VARYINGS];
+    for (int p = 0; p < 4; ++p) {
+        const double l0 = static_cast<double>(e[p][0]) * tri.invArea2;
+        const double l1 = static_cast<double>(e[p][1]) * tri.invArea2;
+        const double l2 = static_cast<double>(e[p][2]) * tri.invArea2;
+        if (needDepth) depth[p] = l0 * tri.z[0] + l1 * tri.z[1] + l2 * tri.z[2] + tri.depthOffset;
+        if (!Spec::color(key) || nv == 0) continue;
+        float b0 = static_cast<float>(l0), b1 = static_cast<float>(l1), b2 = static_cast<float>(l2);
+        if (Spec::perspective(key)) {
+            b0 *= tri.invW[0];
+            b1 *= tri.invW[1];
+            b2 *= tri.invW[2];
+            const float inv = 1.0f / (b0 + b1 + b2);
+            b0 *= inv;
+            b1 *= inv;
+            b2 *= inv;
+        }
+        const float* v0 = tri.varyings;
+        const float* v1 = v0 + nv;
+        const float* v2 = v1 + nv;
+        for (int k = 0; k < nv; ++k) var[p][k] = b0 * v0[k] + b1 * v1[k] + b2 * v2[k];
+    }
+
+    // --- Texture coordinates and λ per unit, from the quad's differences ---------
+    // (§3.7.7: ρ from ∂(u, v)/∂x and ∂(u, v)/∂y; here the coarse differences
+    // of the top-left pixel's row and column, as GPUs do.)
+    float texS[MAX_TEXTURE_UNITS][4], texT[MAX_TEXTURE_UNITS][4], lod[MAX_TEXTURE_UNITS];
+    for (int u = 0; u < MAX_TEXTURE_UNITS; ++u) {
+        if (!Spec::textured(key, u)) continue;
+        const int off = ds.texOffset[u];
+        for (int p = 0; p < 4; ++p) {
+            const float q = var[p][off + 2];
+            const float iq = 1.0f / q;
+            texS[u][p] = var[p][off] * iq;
+            texT[u][p] = var[p][off + 1] * iq;
+        }
+        lod[u] = computeLod(*ds.textures[u], texS[u][1] - texS[u][0], texT[u][1] - texT[u][0],
+                            texS[u][2] - texS[u][0], texT[u][2] - texT[u][0]);
+    }
+
+    const ColorLayout layout = colorLayout(Spec::format(key));
+    std::uint64_t shaded = 0, written = 0;
+
+    for (int p = 0; p < 4; ++p) {
+        if (!(mask & (1u << p))) continue;
+        ++shaded;
+        const int px = x + (p & 1), py = y + (p >> 1);
+
+        float c[4] = {};
+        if (Spec::color(key)) {
+            // Primary colour: interpolated, or the provoking vertex's (FLAT, §2.13.7).
+            if (Spec::smooth(key)) {
+                for (int k = 0; k < 4; ++k) c[k] = saturate(var[p][ds.colorOffset + k]);
+            } else {
+                for (int k = 0; k < 4; ++k) c[k] = tri.flatColor[k];
+            }
+            // Texture environments, unit by unit (§3.7.12).
+            for (int u = 0; u < MAX_TEXTURE_UNITS; ++u) {
+                if (!Spec::textured(key, u)) continue;
+                const TextureUnitState& unit = st.textureUnits[static_cast<std::size_t>(u)];
+                float texel[4];
+                sampleTexture(*ds.textures[u], unit, texS[u][p], texT[u][p], lod[u], texel);
+                applyTexEnv(Spec::envMode(key, u), ds.textures[u]->format(), texel, ds.envColor[u], c);
+            }
+            // Fog (§3.8).
+            if (Spec::fog(key) != FogMode::None) {
+                const float f = fogFactor(Spec::fog(key), var[p][ds.fogOffset], ds.fogStart, ds.fogEnd, ds.fogDensity);
+                applyFog(f, ds.fogColor, c);
+            }
+        }
+
+        // Alpha test (§4.1.4): the reference is clamped and converted to 8 bits
+        // (on every colour format), so compare 8-bit values.
+        if (Spec::alphaTest(key) && !compare(st.alphaFunc, toUnorm8(c[3]), ds.alphaRef)) continue;
+
+        // Stencil test (§4.1.5), then the depth test: the stencil value is
+        // updated by the face's fail, depth-fail or depth-pass operation, with
+        // the write mask. (ref & mask) func (stored & mask); a disabled or absent
+        // depth test counts as passed.
+        if (Spec::stencil(key)) {
+            const int f = tri.backFacing ? 1 : 0;
+            const StencilFaceState& face = tri.backFacing ? st.stencil.back : st.stencil.front;
+            const std::uint8_t stored = loadStencil(target, px, py);
+            const std::uint8_t valueMask = ds.stencilValueMask[f], ref = ds.stencilRef[f];
+            StencilOp op = face.depthPass;
+            bool pass = compare(face.func, static_cast<std::uint8_t>(ref & valueMask),
+                                static_cast<std::uint8_t>(stored & valueMask));
+            if (!pass) {
+                op = face.fail;
+            } else if (Spec::depthTest(key) &&
+                       !depthTestWrite(target.depth, px, py, depth[p], st.depthFunc, true, false)) {
+                op = face.depthFail;
+                pass = false;
+            }
+            if (op != StencilOp::Keep)
+                storeStencil(target, px, py, applyStencilOp(op, stored, ref), ds.stencilWriteMask[f]);
+            if (!pass) continue;
+            // Passed both: write depth (M3G: even with the depth test off).
+            if (Spec::depthWrite(key)) depthTestWrite(target.depth, px, py, depth[p], st.depthFunc, false, true);
+        } else if ((Spec::depthTest(key) || Spec::depthWrite(key)) &&
+                   !depthTestWrite(target.depth, px, py, depth[p], st.depthFunc, Spec::depthTest(key),
+                                   Spec::depthWrite(key))) {
+            // Depth test (§4.1.5). M3G's rule: depth is written when depthWrite is
+            // set even if the test is disabled; without a depth plane neither
+            // happens. The depth is clamped and quantized to the plane's format
+            // first, so the compare is between stored values (format/DepthStencil.h).
+            continue;
+        }
+
+        ++written;
+        if (!Spec::colorOut(key)) continue;
+
+        // Blending (§4.1.7) on the destination as the format reads it, then
+        // conversion with or without dithering (§4.1.8), the logic op on the
+        // stored bits (§4.1.9, replacing blending), the write mask (§4.2.2).
+        std::uint8_t* dst = target.color.pixels + static_cast<std::size_t>(py) * target.color.rowStride +
+                            static_cast<std::size_t>(px) * static_cast<std::size_t>(layout.bytes);
+        const bool readsDst = Spec::blend(key) || Spec::logicOp(key) || !Spec::fullMask(key);
+        const std::uint32_t old = readsDst ? loadRaw(layout, dst) : 0u;
+        const float threshold = ditherThreshold(Spec::dither(key), px, py);
+        std::uint32_t value;
+        if (Spec::blend(key)) {
+            float s[4], d[4], out[4];
+            for (int k = 0; k < 4; ++k) s[k] = saturate(c[k]);
+            unpackColor(layout, old, d);
+            applyBlend(st.blend, s, d, ds.blendColor, out);
+            value = packColor(layout, out, threshold);
+        } else {
+            value = packColor(layout, c, threshold);
+        }
+        if (Spec::logicOp(key)) value = applyLogicOp(st.logicOp, value, old);
+        storeRaw(layout, dst, Spec::fullMask(key) ? value : maskedStore(old, value, ds.colorWriteBits));
+    }
+    counters.shaded += shaded;
+    counters.written += written;
+}
+
+/// The whole program: coverage by the hierarchical traversal
+/// (TriangleTraversal.h), then shadeQuad<Spec> on each covered quad with the
+/// exact int64 edge values of its four pixels as barycentrics, so shading does
+/// not depend on how coverage was found.
+template <class Spec>
+void rasterizeWith(const SetupTriangle& tri, const DrawState& ds, const PixelRect& r, const Surfaces& target,
+                   FragmentCounters& counters) {
+    const EdgeFunction(&edge)[3] = tri.edge;
+    traverseTriangle(edge, edgesFitInt32(edge), r, [&](int x, int y, unsigned mask) {
+        std::int64_t e[4][3];
+        for (int k = 0; k < 3; ++k) {
+            const std::int64_t v = edge[k].at(x, y);
+            e[0][k] = v;
+            e[1][k] = v + edge[k].a;
+            e[2][k] = v + edge[k].b;
+            e[3][k] = v + edge[k].a + edge[k].b;
+        }
+        shadeQuad<Spec>(tri, ds, target, x, y, e, mask, counters);
+    });
+}
+
+} // namespace tessera::rast

@@ -1,0 +1,29 @@
+// ProgramCache: one FragmentProgram per distinct FragmentKey, made on first use
+// and kept for the Rasterizer's lifetime (programs are referenced by the draw
+// states of frames in flight, so they are never freed or moved). A key served
+// by a fast instance (programs/FastSpec.h) gets it; every other key the
+// generic one. Used by the submitting thread only (Rasterizer::draw()).
+#pragma once
+
+#include "fragment/FragmentKey.h"
+#include "fragment/FragmentProgram.h"
+
+#include <memory>
+#include <unordered_map>
+
+namespace tessera::rast {
+
+class ProgramCache {
+public:
+    /// `fast` false: every key gets the generic instance (RasterizerOptions).
+    explicit ProgramCache(bool fast) : mFast(fast) {}
+
+    const FragmentProgram& get(const FragmentKey& key);
+    std::size_t size() const noexcept { return mPrograms.size(); }
+
+private:
+    bool mFast;
+    std::unordered_map<FragmentKey, std::unique_ptr<FragmentProgram>, FragmentKeyHash> mPrograms;
+};
+
+} // namespace tessera::rast
