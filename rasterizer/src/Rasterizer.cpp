@@ -72,6 +72,8 @@ struct Rasterizer::Impl {
     ViewportTransform transform{};
     PixelRect viewportRect{};
     FrameStats stats{};
+    // Per program id (ProgramCache) this frame: draws that used it, fragments shaded.
+    std::vector<std::uint64_t> programDraws, programShaded;
     bool inFrame = false;
 
     // Parallel setup of one draw (see draw()): the job, the current group of
@@ -278,11 +280,15 @@ void Rasterizer::Impl::flush() {
 }
 
 void Rasterizer::Impl::renderBins() {
+    // Per-thread counters are merged once here — no atomics in the pixel path.
+    for (FragmentCounters& c : counters) c.programShaded.assign(programs.size(), 0);
     executor.run(scene.tileCount(), &Impl::renderTask, this);
     // Per-thread counters are merged once here — no atomics in the pixel path.
+    programShaded.resize(programs.size(), 0);
     for (FragmentCounters& c : counters) {
         stats.fragmentsShaded += c.shaded;
         stats.fragmentsWritten += c.written;
+        for (std::size_t i = 0; i < c.programShaded.size(); ++i) programShaded[i] += c.programShaded[i];
         c = FragmentCounters{};
     }
 }
@@ -336,6 +342,8 @@ void Rasterizer::Impl::draw(const DrawCommand& cmd) {
     if (scene.bytesUsed() > options.arenaBytes) flush();
 
     DrawState* ds = makeDrawState(cmd);
+    programDraws.resize(programs.size(), 0);
+    ++programDraws[static_cast<std::size_t>(ds->program->id)];
     bool active[MAX_TEXTURE_UNITS];
     for (int t = 0; t < MAX_TEXTURE_UNITS; ++t) active[t] = ds->textures[t] != nullptr;
     const int triangles = isPointOrLine(cmd.primitive) ? 0
@@ -435,6 +443,8 @@ void Rasterizer::beginFrame(const Surfaces& surfaces, const Viewport& viewport) 
     Impl& d = *impl_;
     d.surfaces = surfaces;
     d.stats = FrameStats{};
+    d.programDraws.clear();
+    d.programShaded.clear();
     for (FragmentCounters& c : d.counters) c = FragmentCounters{};
     d.scene.begin(surfaces.width, surfaces.height, d.options.tileSize, std::max(1, d.executor.threadCount()));
     d.inFrame = true;
@@ -486,5 +496,17 @@ void Rasterizer::finish() {
 
 int Rasterizer::threadCount() const noexcept { return impl_->executor.threadCount(); }
 const FrameStats& Rasterizer::stats() const noexcept { return impl_->stats; }
+
+std::vector<ProgramStats> Rasterizer::programStats() const {
+    const Impl& d = *impl_;
+    std::vector<ProgramStats> out;
+    for (std::size_t i = 0; i < d.programDraws.size(); ++i) {
+        const std::uint64_t shaded = i < d.programShaded.size() ? d.programShaded[i] : 0;
+        if (d.programDraws[i] == 0 && shaded == 0) continue;
+        const FragmentProgram& p = d.programs.byId(static_cast<int>(i));
+        out.push_back({p.instance, stageList(p.key), d.programDraws[i], shaded});
+    }
+    return out;
+}
 
 } // namespace tessera::rast

@@ -7,3 +7,7 @@ tessera_set_warnings(tessera-bench-denormal)
 add_executable(tessera-bench-threads ThreadsBench.cpp BenchUtil.h)
 target_link_libraries(tessera-bench-threads PRIVATE tessera::rasterizer)
 tessera_set_warnings(tessera-bench-threads)
+
+add_executable(tessera-bench-programs FragmentProgramBench.cpp BenchUtil.h)
+target_link_libraries(tessera-bench-programs PRIVATE tessera::rasterizer)
+tessera_set_warnings(tessera-bench-programs)

@@ -16,6 +16,7 @@ add_executable(rasterizer_tests
   DepthFormatTest.cpp
   StencilTest.cpp
   LogicOpTest.cpp
+  FragmentProgramTest.cpp
 )
 target_link_libraries(rasterizer_tests PRIVATE tessera::rasterizer tessera_test_reference tessera_test_main)
 tessera_set_warnings(rasterizer_tests)

@@ -18,6 +18,8 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <string>
+#include <vector>
 
 namespace tessera::rast {
 
@@ -75,6 +77,14 @@ struct FrameStats {
     std::uint64_t parallelDraws = 0;      ///< draws set up on the worker threads
 };
 
+/// One fragment program's share of the last frame (Rasterizer::programStats()).
+struct ProgramStats {
+    std::string instance;        ///< "generic" or the fast instance's name
+    std::string stages;          ///< the stages it runs, in order, e.g. "interpolate depth depthwrite colorwrite:rgba8"
+    std::uint64_t draws = 0;     ///< draws that selected it
+    std::uint64_t fragments = 0; ///< fragments it shaded
+};
+
 class Rasterizer {
 public:
     /// threads = 0 renders synchronously inside finish(); N > 0 starts N workers;
@@ -97,6 +107,9 @@ public:
 
     int threadCount() const noexcept;
     const FrameStats& stats() const noexcept;
+    /// The fragment programs the last frame used (after finish()), in order of
+    /// their first use ever; each draw's state picks one by its canonical key.
+    std::vector<ProgramStats> programStats() const;
 
 private:
     struct Impl;

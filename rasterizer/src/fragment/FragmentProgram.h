@@ -42,6 +42,8 @@ namespace tessera::rast {
 struct alignas(64) FragmentCounters {
     std::uint64_t shaded = 0;  ///< covered pixels entering the fragment stage
     std::uint64_t written = 0; ///< fragments that passed every test
+    /// shaded per FragmentProgram::id; sized by the Rasterizer before tiles run
+    std::vector<std::uint64_t> programShaded;
 };
 
 /// Scans `tri` over r (inside one tile) and shades the covered pixels.
@@ -52,6 +54,7 @@ struct FragmentProgram {
     FragmentKey key;
     RasterizeFn rasterize = nullptr;
     const char* instance = "generic"; ///< the template instance that runs it
+    int id = 0;                       ///< index in the ProgramCache, for per-program counters
 };
 
 /// The Spec of the generic path: every answer from the key.

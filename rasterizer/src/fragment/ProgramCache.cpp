@@ -25,10 +25,12 @@ const FragmentProgram& ProgramCache::get(const FragmentKey& key) {
         auto program = std::make_unique<FragmentProgram>();
         program->key = key;
         program->rasterize = &rasterizeGeneric;
+        program->id = static_cast<int>(mById.size());
         if (const FastProgram* fast = mFast ? findFast(key) : nullptr) {
             program->rasterize = fast->rasterize;
             program->instance = fast->name;
         }
+        mById.push_back(program.get());
         it->second = std::move(program);
     }
     return *it->second;

@@ -10,6 +10,7 @@
 
 #include <memory>
 #include <unordered_map>
+#include <vector>
 
 namespace tessera::rast {
 
@@ -19,10 +20,12 @@ public:
     explicit ProgramCache(bool fast) : mFast(fast) {}
 
     const FragmentProgram& get(const FragmentKey& key);
-    std::size_t size() const noexcept { return mPrograms.size(); }
+    std::size_t size() const noexcept { return mById.size(); }
+    const FragmentProgram& byId(int id) const noexcept { return *mById[static_cast<std::size_t>(id)]; }
 
 private:
     bool mFast;
+    std::vector<const FragmentProgram*> mById;
     std::unordered_map<FragmentKey, std::unique_ptr<FragmentProgram>, FragmentKeyHash> mPrograms;
 };
 

@@ -35,7 +35,10 @@ void clearRect(const ClearCommand& cmd, const PixelRect& r, const Surfaces& targ
 void rasterizeTriangle(const SetupTriangle& tri, const DrawState& state, const PixelRect& tileRect,
                        const Surfaces& target, FragmentCounters& counters) noexcept {
     const PixelRect r = intersect(tri.bounds, tileRect);
-    if (!r.empty()) state.program->rasterize(tri, state, r, target, counters);
+    if (r.empty()) return;
+    const std::uint64_t before = counters.shaded;
+    state.program->rasterize(tri, state, r, target, counters);
+    counters.programShaded[static_cast<std::size_t>(state.program->id)] += counters.shaded - before;
 }
 
 } // namespace

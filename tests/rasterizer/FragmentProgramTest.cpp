@@ -1,0 +1,287 @@
+// FragmentProgramTest: the fragment programs chosen by canonical keys.
+//
+// 1. Differential: random states (half of them built to land on one of the
+//    fast instances), random triangles with perspective, colours and texture
+//    coordinates, over random colour, depth and stencil contents, rendered with
+//    RasterizerOptions::fastFragmentPrograms on and off. The generic path is the
+//    reference; every byte of every plane must be identical, and every fast
+//    instance must have been used.
+// 2. Canonical keys: states that cannot differ in output share one program,
+//    and a program runs only the stages its state calls for (programStats()).
+#include "TestHelpers.h"
+
+#include <rasterizer/Rasterizer.h>
+#include <rasterizer/Texture.h>
+
+#include <catch2/catch.hpp>
+
+#include <cstring>
+#include <random>
+#include <set>
+#include <string>
+#include <vector>
+
+using namespace tessera::rast;
+
+namespace {
+
+constexpr int W = 48, H = 40; // not tile multiples: partial tiles too
+
+struct Planes {
+    ColorFormat format;
+    DepthFormat depthFormat;
+    std::vector<std::uint8_t> color;
+    std::vector<std::uint32_t> depth; // D24S8 words, or D32F bit patterns
+    std::vector<std::uint8_t> stencil;
+
+    Surfaces surfaces() {
+        Surfaces s;
+        s.width = W;
+        s.height = H;
+        s.color = {color.data(), static_cast<std::size_t>(W * bytesPerPixel(format)), format};
+        s.depth = {depth.data(), static_cast<std::size_t>(W), depthFormat};
+        if (depthFormat == DepthFormat::D32FS8) s.stencil = {stencil.data(), static_cast<std::size_t>(W)};
+        return s;
+    }
+};
+
+template <class E>
+E pick(std::mt19937& rng, int count) {
+    return static_cast<E>(std::uniform_int_distribution<int>(0, count - 1)(rng));
+}
+
+bool coin(std::mt19937& rng, double p = 0.5) { return std::bernoulli_distribution(p)(rng); }
+
+float unit(std::mt19937& rng) { return std::uniform_real_distribution<float>(0.0f, 1.0f)(rng); }
+
+std::shared_ptr<const Texture> randomTexture(std::mt19937& rng) {
+    const TextureFormat f = pick<TextureFormat>(rng, 5);
+    std::vector<std::uint8_t> texels(8 * 8 * 4); // RGBA8 whatever the base format (Texture.h)
+    for (auto& t : texels) t = static_cast<std::uint8_t>(rng());
+    return Texture::create(8, 8, f, texels, true);
+}
+
+/// A random state; with `fastShaped` one that a fast instance may serve
+/// (RGBA8, smooth, unit 0 MODULATE or none, no fog/alpha/stencil/logic/dither).
+void randomState(std::mt19937& rng, bool fastShaped, DrawCommand& cmd, ColorFormat& format, DepthFormat& depthFormat) {
+    PipelineState& st = cmd.state;
+    Uniforms& u = cmd.uniforms;
+    st.cull = CullMode::None;
+    st.depthTest = coin(rng, 0.8);
+    st.depthFunc = pick<CompareFunc>(rng, 8);
+    st.depthWrite = coin(rng, 0.7);
+    st.blend.enabled = coin(rng);
+    st.blend.srcColor = pick<BlendFactor>(rng, 15);
+    st.blend.dstColor = pick<BlendFactor>(rng, 15);
+    st.blend.srcAlpha = pick<BlendFactor>(rng, 15);
+    st.blend.dstAlpha = pick<BlendFactor>(rng, 15);
+    st.blend.colorEquation = pick<BlendEquation>(rng, 5);
+    st.blend.alphaEquation = pick<BlendEquation>(rng, 5);
+    u.blendColor = {unit(rng), unit(rng), unit(rng), unit(rng)};
+    st.textureUnits[0].enabled = coin(rng, 0.6);
+    st.textureUnits[0].envMode = TexEnvMode::Modulate;
+    st.textureUnits[0].minFilter = pick<TexFilter>(rng, 6);
+    st.textureUnits[0].magFilter = pick<TexFilter>(rng, 2);
+    st.textureUnits[0].wrapS = pick<TexWrap>(rng, 3);
+    st.textureUnits[0].wrapT = pick<TexWrap>(rng, 3);
+    u.textures[0] = randomTexture(rng);
+    format = ColorFormat::RGBA8;
+    depthFormat = coin(rng) ? DepthFormat::D24S8 : DepthFormat::D32F;
+    if (fastShaped) return;
+
+    format = pick<ColorFormat>(rng, 7);
+    depthFormat = pick<DepthFormat>(rng, 4);
+    st.shadeModel = coin(rng, 0.8) ? ShadeModel::Smooth : ShadeModel::Flat;
+    st.perspectiveCorrection = coin(rng, 0.8);
+    for (int t = 0; t < 2; ++t) {
+        TextureUnitState& tu = st.textureUnits[static_cast<std::size_t>(t)];
+        tu.enabled = coin(rng, 0.5);
+        tu.envMode = pick<TexEnvMode>(rng, 5);
+        u.textures[static_cast<std::size_t>(t)] = randomTexture(rng);
+        u.envColors[static_cast<std::size_t>(t)] = {unit(rng), unit(rng), unit(rng), unit(rng)};
+    }
+    st.fog = coin(rng, 0.3) ? pick<FogMode>(rng, 4) : FogMode::None;
+    u.fogColor = {unit(rng), unit(rng), unit(rng), unit(rng)};
+    u.fogStart = 0.5f;
+    u.fogEnd = 1.5f;
+    u.fogDensity = 2.0f * unit(rng);
+    st.alphaFunc = coin(rng, 0.3) ? pick<CompareFunc>(rng, 8) : CompareFunc::Always;
+    u.alphaRef = unit(rng);
+    st.stencil.enabled = coin(rng, 0.4);
+    for (StencilFaceState* f : {&st.stencil.front, &st.stencil.back}) {
+        f->func = pick<CompareFunc>(rng, 8);
+        f->fail = pick<StencilOp>(rng, 8);
+        f->depthFail = pick<StencilOp>(rng, 8);
+        f->depthPass = pick<StencilOp>(rng, 8);
+    }
+    for (auto& s : u.stencil) s = {static_cast<int>(rng() % 256), static_cast<std::uint8_t>(rng()), static_cast<std::uint8_t>(rng())};
+    st.logicOpEnabled = coin(rng, 0.2);
+    st.logicOp = pick<LogicOp>(rng, 16);
+    for (bool& m : st.colorWriteMask) m = coin(rng, 0.85);
+    st.dither = coin(rng, 0.3);
+}
+
+/// Six random triangles with w in [0.5, 2], colours and texture coordinates.
+std::vector<float> randomTriangles(std::mt19937& rng, std::vector<float>& colors, std::vector<float>& tex) {
+    std::vector<float> pos;
+    for (int v = 0; v < 18; ++v) {
+        const float w = 0.5f + 1.5f * unit(rng);
+        pos.insert(pos.end(), {(2.4f * unit(rng) - 1.2f) * w, (2.4f * unit(rng) - 1.2f) * w,
+                               (2.0f * unit(rng) - 1.0f) * w, w});
+        colors.insert(colors.end(), {unit(rng), unit(rng), unit(rng), unit(rng)});
+        tex.insert(tex.end(), {3.0f * unit(rng) - 1.0f, 3.0f * unit(rng) - 1.0f});
+    }
+    return pos;
+}
+
+Planes randomPlanes(std::mt19937& rng, ColorFormat format, DepthFormat depthFormat) {
+    Planes p{format, depthFormat, {}, {}, {}};
+    p.color.resize(static_cast<std::size_t>(W * H * bytesPerPixel(format)));
+    for (auto& b : p.color) b = static_cast<std::uint8_t>(rng());
+    p.depth.resize(static_cast<std::size_t>(W * H));
+    for (auto& d : p.depth) {
+        if (depthFormat == DepthFormat::D24S8 || depthFormat == DepthFormat::D16) {
+            d = static_cast<std::uint32_t>(rng());
+        } else {
+            const float z = unit(rng);
+            std::memcpy(&d, &z, 4);
+        }
+    }
+    p.stencil.resize(static_cast<std::size_t>(W * H));
+    for (auto& s : p.stencil) s = static_cast<std::uint8_t>(rng());
+    return p;
+}
+
+void render(Rasterizer& rast, Planes& planes, const DrawCommand& cmd) {
+    Viewport vp;
+    vp.width = W;
+    vp.height = H;
+    rast.beginFrame(planes.surfaces(), vp);
+    rast.draw(cmd);
+    rast.finish();
+}
+
+} // namespace
+
+TEST_CASE("fragment programs: every fast instance is bit-identical to the generic path", "[program]") {
+    RasterizerOptions fastOpt, genericOpt;
+    fastOpt.threads = genericOpt.threads = 0;
+    genericOpt.fastFragmentPrograms = false;
+    Rasterizer fast(fastOpt), generic(genericOpt);
+    std::set<std::string> instancesUsed;
+    int compared = 0;
+
+    for (int seed = 1; seed <= 2000; ++seed) {
+        std::mt19937 rng(static_cast<std::uint32_t>(seed));
+        DrawCommand cmd;
+        ColorFormat format;
+        DepthFormat depthFormat;
+        const bool fastShaped = seed % 2 == 1;
+        randomState(rng, fastShaped, cmd, format, depthFormat);
+        std::vector<float> colors, tex;
+        const std::vector<float> pos = randomTriangles(rng, colors, tex);
+        cmd.vertices.vertexCount = 18;
+        cmd.vertices.position = {pos.data(), 4, 0};
+        cmd.vertices.color = {colors.data(), 4, 0};
+        cmd.vertices.texCoords[0] = {tex.data(), 2, 0};
+        cmd.vertices.texCoords[1] = {tex.data(), 2, 0};
+        cmd.indexCount = 18;
+        Planes a = randomPlanes(rng, format, depthFormat);
+        Planes b = a;
+        render(fast, a, cmd);
+        render(generic, b, cmd);
+        for (const ProgramStats& p : fast.programStats()) instancesUsed.insert(p.instance);
+        for (const ProgramStats& p : generic.programStats()) REQUIRE(p.instance == "generic");
+
+        INFO("seed " << seed << ", stages " << (fast.programStats().empty() ? "-" : fast.programStats()[0].stages)
+                     << ", instance " << (fast.programStats().empty() ? "-" : fast.programStats()[0].instance));
+        REQUIRE(fast.stats().fragmentsWritten == generic.stats().fragmentsWritten);
+        REQUIRE(a.color == b.color);
+        REQUIRE(a.depth == b.depth);
+        REQUIRE(a.stencil == b.stencil);
+        ++compared;
+    }
+    CHECK(compared == 2000);
+    // Each of the eight fast instances served some case (else it went untested).
+    std::set<std::string> fastUsed = instancesUsed;
+    fastUsed.erase("generic");
+    INFO("fast instances used: " << fastUsed.size());
+    CHECK(fastUsed.size() == 8);
+    CHECK(instancesUsed.count("generic") == 1);
+}
+
+namespace {
+
+/// The stage list of the one program a single draw with `st` uses.
+std::string stagesOf(const PipelineState& st, ColorFormat format = ColorFormat::RGBA8,
+                     DepthFormat depthFormat = DepthFormat::D24S8) {
+    RasterizerOptions o;
+    o.threads = 0;
+    Rasterizer rast(o);
+    Planes p{format, depthFormat, std::vector<std::uint8_t>(static_cast<std::size_t>(W * H * 4)),
+             std::vector<std::uint32_t>(static_cast<std::size_t>(W * H)), std::vector<std::uint8_t>(static_cast<std::size_t>(W * H))};
+    const std::vector<float> pos = tessera::rast::test::rectPositions(0, 0, W, H, W, H);
+    DrawCommand cmd = tessera::rast::test::makeDraw(pos);
+    cmd.state = st;
+    render(rast, p, cmd);
+    const auto stats = rast.programStats();
+    REQUIRE(stats.size() == 1);
+    CHECK(stats[0].draws == 1);
+    CHECK(stats[0].fragments == static_cast<std::uint64_t>(W * H));
+    return stats[0].stages;
+}
+
+} // namespace
+
+TEST_CASE("fragment programs: canonical keys fold what cannot change a pixel", "[program]") {
+    PipelineState base;
+    base.cull = CullMode::None;
+    base.depthTest = false;
+    base.depthWrite = false;
+    CHECK(stagesOf(base) == "interpolate colorwrite:rgba8");
+
+    SECTION("blending with ONE, ZERO, ADD is no blending; a logic op replaces blending") {
+        PipelineState st = base;
+        st.blend.enabled = true;
+        CHECK(stagesOf(st) == "interpolate colorwrite:rgba8");
+        st.blend.dstColor = BlendFactor::One;
+        CHECK(stagesOf(st) == "interpolate blend colorwrite:rgba8");
+        st.logicOpEnabled = true; // COPY: neither
+        CHECK(stagesOf(st) == "interpolate colorwrite:rgba8");
+        st.logicOp = LogicOp::Xor;
+        CHECK(stagesOf(st) == "interpolate logicop colorwrite:rgba8");
+    }
+    SECTION("depth: ALWAYS is no test, the write stays (M3G); the function is ignored without a test") {
+        PipelineState st = base;
+        st.depthTest = true;
+        st.depthFunc = CompareFunc::Always;
+        st.depthWrite = true;
+        CHECK(stagesOf(st) == "interpolate depthwrite colorwrite:rgba8");
+        st.depthFunc = CompareFunc::Less;
+        CHECK(stagesOf(st) == "interpolate depth depthwrite colorwrite:rgba8");
+    }
+    SECTION("stencil that can neither fail nor write is off; no stencil plane, no stencil stage") {
+        PipelineState st = base;
+        st.stencil.enabled = true;
+        CHECK(stagesOf(st) == "interpolate colorwrite:rgba8");
+        st.stencil.front.depthPass = StencilOp::Incr;
+        CHECK(stagesOf(st) == "interpolate stencil colorwrite:rgba8");
+        CHECK(stagesOf(st, ColorFormat::RGBA8, DepthFormat::D32F) == "interpolate colorwrite:rgba8");
+    }
+    SECTION("no colour channel written: no colour stages, unless the alpha test needs the colour") {
+        PipelineState st = base;
+        st.colorWriteMask = {false, false, false, false};
+        st.blend.enabled = true;
+        st.blend.dstColor = BlendFactor::One;
+        st.fog = FogMode::Linear;
+        st.dither = true;
+        CHECK(stagesOf(st) == "interpolate");
+        st.alphaFunc = CompareFunc::Greater;
+        CHECK(stagesOf(st) == "interpolate alphatest");
+        // RGB565 has no alpha: a mask of alpha alone writes nothing.
+        st.colorWriteMask = {false, false, false, true};
+        st.alphaFunc = CompareFunc::Always;
+        CHECK(stagesOf(st, ColorFormat::RGB565) == "interpolate");
+        CHECK(stagesOf(st, ColorFormat::RGBA4444) == "interpolate fog:linear blend dither colorwrite:rgba4444");
+    }
+}
