@@ -39,6 +39,8 @@ TEST_CASE("AppearanceCompiler: blending presets as GLES factors", "[engine][appe
         {CompositingMode::MODULATE_X2, BlendFactor::DstColor, BlendFactor::SrcColor},
         {CompositingMode::ADD, BlendFactor::One, BlendFactor::One},
         {CompositingMode::ALPHA_PREMULTIPLIED, BlendFactor::One, BlendFactor::OneMinusSrcAlpha},
+        {CompositingMode::ALPHA_DARKEN, BlendFactor::Zero, BlendFactor::OneMinusSrcAlpha},
+        {CompositingMode::MODULATE_INV, BlendFactor::Zero, BlendFactor::OneMinusSrcColor},
     };
     for (const Row& r : rows) {
         Appearance a;

@@ -12,7 +12,8 @@ class CompositingMode : public Object3D {
 public:
     enum Blending {
         ALPHA = 64, ALPHA_ADD = 65, MODULATE = 66, MODULATE_X2 = 67, REPLACE = 68,
-        ADD = 69, ALPHA_PREMULTIPLIED = 70 // M3G 2.0
+        // M3G 2.0's presets (factors in AppearanceCompiler.cpp and docs/fragment-ops.md)
+        ADD = 69, ALPHA_PREMULTIPLIED = 70, ALPHA_DARKEN = 71, MODULATE_INV = 72
     };
     enum DepthFunc { NEVER = 512, LESS, EQUAL, LEQUAL, GREATER, NOTEQUAL, GEQUAL, ALWAYS };
 

@@ -9,7 +9,9 @@ namespace {
 using rast::BlendFactor;
 
 // M3G 1.1 CompositingMode blending presets as GLES blend functions (as Nokia's
-// core maps them; ADD and ALPHA_PREMULTIPLIED are M3G 2.0's).
+// core maps them), and M3G 2.0's four: ADD, ALPHA_PREMULTIPLIED, and the two
+// that darken the destination, ALPHA_DARKEN C = Cd·(1 − As) and MODULATE_INV
+// C = Cd·(1 − Cs) — the inverses of ALPHA's weight and of MODULATE.
 void applyBlending(CompositingMode::Blending b, rast::BlendState& s) {
     auto set = [&](BlendFactor src, BlendFactor dst) {
         s.enabled = true;
@@ -24,6 +26,8 @@ void applyBlending(CompositingMode::Blending b, rast::BlendState& s) {
     case CompositingMode::MODULATE_X2: set(BlendFactor::DstColor, BlendFactor::SrcColor); break;
     case CompositingMode::ADD: set(BlendFactor::One, BlendFactor::One); break;
     case CompositingMode::ALPHA_PREMULTIPLIED: set(BlendFactor::One, BlendFactor::OneMinusSrcAlpha); break;
+    case CompositingMode::ALPHA_DARKEN: set(BlendFactor::Zero, BlendFactor::OneMinusSrcAlpha); break;
+    case CompositingMode::MODULATE_INV: set(BlendFactor::Zero, BlendFactor::OneMinusSrcColor); break;
     }
 }
 
