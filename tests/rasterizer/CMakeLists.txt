@@ -17,6 +17,7 @@ add_executable(rasterizer_tests
   StencilTest.cpp
   LogicOpTest.cpp
   FragmentProgramTest.cpp
+  AlphaScissorTest.cpp
 )
 target_link_libraries(rasterizer_tests PRIVATE tessera::rasterizer tessera_test_reference tessera_test_main)
 tessera_set_warnings(rasterizer_tests)
