@@ -17,6 +17,7 @@ add_library(tessera_rasterizer
   src/fragment/programs/FastUntextured.cpp
   src/fragment/programs/FastTextured.cpp
   src/format/DepthStencil.cpp
+  src/format/Resolve.cpp
   src/primitive/PointLineSetup.cpp
 )
 add_library(tessera::rasterizer ALIAS tessera_rasterizer)

@@ -10,6 +10,7 @@
 #include "format/ColorPixel.h"
 #include "fragment/ProgramCache.h"
 #include "fragment/stages/ColorConvert.h"
+#include "raster/SamplePattern.h"
 #include "raster/TileExecutor.h"
 #include "raster/TileRasterizer.h"
 #include "setup/TriangleSetup.h"
@@ -162,6 +163,14 @@ DrawState* Rasterizer::Impl::makeDrawState(const DrawCommand& cmd) {
         ds->stencilWriteMask[f] = v.writeMask;
     }
     ds->depthFormat = surfaces.depth.format;
+    // Multisampling (Surface.h, §4.1.3): the sample coverage mask, first n samples.
+    ds->samples = surfaces.samples;
+    ds->sampleCoverage = surfaces.samples > 1 && st.multisample;
+    {
+        const int kept = static_cast<int>(saturate(u.sampleCoverageValue) * static_cast<float>(MAX_SAMPLES) + 0.5f);
+        const unsigned m = firstSamples(kept);
+        ds->sampleCoverageMask = static_cast<std::uint8_t>(u.sampleCoverageInvert ? ~m & firstSamples(MAX_SAMPLES) : m);
+    }
     // User clip planes (§2.11), eye space, only the enabled ones.
     ds->clipPlanes.mask = st.clipPlaneMask & ((1u << MAX_CLIP_PLANES) - 1);
     for (int i = 0; i < MAX_CLIP_PLANES; ++i)
@@ -440,6 +449,9 @@ void Rasterizer::beginFrame(const Surfaces& surfaces, const Viewport& viewport) 
         throw std::invalid_argument("Rasterizer::beginFrame(): target size " + std::to_string(surfaces.width) +
                                     "x" + std::to_string(surfaces.height) + " out of range [1, " +
                                     std::to_string(MAX_TARGET_SIZE) + "]");
+    if (surfaces.samples != 1 && surfaces.samples != MAX_SAMPLES)
+        throw std::invalid_argument("Rasterizer::beginFrame(): " + std::to_string(surfaces.samples) +
+                                    " samples per pixel; expected 1 or " + std::to_string(MAX_SAMPLES));
     Impl& d = *impl_;
     d.surfaces = surfaces;
     d.stats = FrameStats{};

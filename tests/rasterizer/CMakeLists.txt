@@ -18,6 +18,7 @@ add_executable(rasterizer_tests
   LogicOpTest.cpp
   FragmentProgramTest.cpp
   AlphaScissorTest.cpp
+  MultisampleTest.cpp
 )
 target_link_libraries(rasterizer_tests PRIVATE tessera::rasterizer tessera_test_reference tessera_test_main)
 tessera_set_warnings(rasterizer_tests)

@@ -114,6 +114,14 @@ struct PipelineState {
     // Fog (§3.8), evaluated per fragment from the eye-space distance |z_eye|
     FogMode fog = FogMode::None;
 
+    // Multisampling (§3.2, §4.1.3); only with a multisampled target (Surfaces::samples > 1).
+    /// GL_MULTISAMPLE: off, a multisampled target is rasterized with one sample
+    /// at the pixel centre that covers (and takes the depth of) all its samples.
+    bool multisample = true;
+    bool sampleAlphaToCoverage = false; ///< the fragment's alpha masks its samples: round(4·α) of them
+    bool sampleAlphaToOne = false;      ///< then its alpha becomes 1
+    bool sampleCoverage = false;        ///< Uniforms::sampleCoverageValue masks the samples
+
     // Per-fragment operations, in GLES order (§4.1)
     bool scissorTest = false;
     CompareFunc alphaFunc = CompareFunc::Always;

@@ -97,7 +97,8 @@ public:
     Rasterizer& operator=(const Rasterizer&) = delete;
 
     /// Starts a frame on `surfaces` (which must stay valid until finish()).
-    /// Expects 1 ≤ width, height ≤ MAX_TARGET_SIZE.
+    /// Expects 1 ≤ width, height ≤ MAX_TARGET_SIZE and 1 or MAX_SAMPLES samples
+    /// (throws std::invalid_argument).
     void beginFrame(const Surfaces& surfaces, const Viewport& viewport);
     void setViewport(const Viewport& viewport);
     void clear(const ClearParams& params);

@@ -77,9 +77,19 @@ struct StencilSurface {
     std::size_t rowStride = 0;      ///< bytes between rows
 };
 
+/// Multisampling (GLES 1.1 §3.2): with `samples` = 4 every plane holds four
+/// samples per pixel, stored next to each other — sample s of pixel (x, y) is
+/// element (or colour pixel) 4·x + s of row y, so rows hold 4·width elements
+/// and rowStride counts them as before. Sample positions, in pixels from the
+/// pixel's top-left corner (the 4× rotated grid; exact in 1/256 pixel):
+///     s0 (0.375, 0.125)  s1 (0.875, 0.375)  s2 (0.125, 0.625)  s3 (0.625, 0.875)
+/// A pixel's colour is the average of its samples: resolveSamples() (Resolve.h).
+inline constexpr int MAX_SAMPLES = 4;
+
 struct Surfaces {
     int width = 0;
     int height = 0;
+    int samples = 1;              ///< 1 or MAX_SAMPLES (4)
     ColorSurface color;
     DepthSurface depth;
     StencilSurface stencil;

@@ -64,6 +64,10 @@ struct Uniforms {
     };
     std::array<StencilValues, 2> stencil{};
     Vec4 blendColor{0, 0, 0, 0};
+    /// glSampleCoverage(value, invert): round(4·clamp(value)) of the samples
+    /// (s0, s1, … in order) are kept, or the others when inverted.
+    float sampleCoverageValue = 1.0f;
+    bool sampleCoverageInvert = false;
     std::array<int, 4> scissor{0, 0, 0, 0}; ///< x, y, width, height; origin top-left
 
     // Points (§3.3, OES_point_size_array, point parameters). Derived size =

@@ -44,6 +44,9 @@ struct DrawState {
     std::uint8_t stencilWriteMask[2] = {0xFF, 0xFF};
     bool depthWrite = false;                    ///< state.depthWrite && a depth plane exists
     DepthFormat depthFormat = DepthFormat::D32F; ///< the target's (polygon offset unit r)
+    int samples = 1;                            ///< the target's (Surfaces::samples)
+    bool sampleCoverage = false;                ///< coverage per sample (samples > 1, GL_MULTISAMPLE on)
+    std::uint8_t sampleCoverageMask = 0xF;      ///< glSampleCoverage's mask of samples
     UserClipPlanes clipPlanes;                  ///< enabled user planes (§2.11), eye space
     int activeUnits = 0;                        ///< count of units with a texture
 

@@ -1,7 +1,10 @@
 // Scene: bins (see Scene.h).
 #include "bin/Scene.h"
 
+#include "raster/SamplePattern.h"
+
 #include <algorithm>
+#include <cstdlib>
 
 namespace tessera::rast {
 
@@ -62,13 +65,16 @@ template <class F> int Scene::forEachTile(const SetupTriangle* tri, F&& f) const
             const int tile = ty * mTilesX + tx;
             if (!single) {
                 // Reject tiles entirely outside one edge: the largest value of a
-                // linear E over the tile's pixel centres is at one of its corners.
+                // linear E over the tile's pixel centres is at one of its corners;
+                // with per-sample coverage, samples reach MAX_SAMPLE_OFFSET further.
                 const PixelRect t = intersect(tileRect(tile), r);
+                const std::int64_t reach = tri->draw->sampleCoverage ? MAX_SAMPLE_OFFSET : 0;
                 bool outside = false;
                 for (const EdgeFunction& e : tri->edge) {
                     const std::int64_t ex = std::max(e.a * t.x0, e.a * t.x1);
                     const std::int64_t ey = std::max(e.b * t.y0, e.b * t.y1);
-                    if (!e.covers(e.c + ex + ey)) {
+                    const std::int64_t slack = (std::abs(e.a) + std::abs(e.b)) / FIXED_ONE * reach;
+                    if (!e.covers(e.c + ex + ey + slack)) {
                         outside = true;
                         break;
                     }

@@ -3,6 +3,7 @@
 
 #include "bin/DrawState.h"
 #include "format/ColorPixel.h"
+#include "raster/SamplePattern.h"
 
 #include <cstring>
 #include <type_traits>
@@ -49,7 +50,14 @@ FragmentKey makeFragmentKey(const DrawState& ds, const Surfaces& target) noexcep
         }
     }
     if (st.alphaFunc != CompareFunc::Always) k.alphaFunc = u8(st.alphaFunc);
-    k.color = k.hasColor() || k.alphaTest();
+    k.samples = u8(ds.samples);
+    if (ds.samples > 1 && st.multisample) {
+        k.sampleCoverage = true;
+        k.alphaToCoverage = st.sampleAlphaToCoverage;
+        k.alphaToOne = st.sampleAlphaToOne && k.hasColor();
+        k.coverageMask = st.sampleCoverage && ds.sampleCoverageMask != firstSamples(MAX_SAMPLES);
+    }
+    k.color = k.hasColor() || k.alphaTest() || k.alphaToCoverage;
 
     if (k.color) {
         k.smooth = ds.colorOffset >= 0;
@@ -96,10 +104,15 @@ std::string stageList(const FragmentKey& k) {
     static constexpr const char* ENV[] = {"replace", "modulate", "decal", "blend", "add"};
     static constexpr const char* FOG[] = {"none", "linear", "exp", "exp2"};
     static constexpr const char* FORMAT[] = {"rgba8", "rgb8", "rgb565", "rgba4444", "rgba5551", "l8", "a8"};
-    std::string s = "interpolate";
+    std::string s = k.sampleCoverage ? "interpolate samples:" + std::to_string(k.samples)
+                    : k.samples > 1       ? "interpolate samples:" + std::to_string(k.samples) + ":centre"
+                                          : std::string("interpolate");
     for (int u = 0; u < MAX_TEXTURE_UNITS; ++u)
         if (k.textured(u)) s += " texture" + std::to_string(u) + ":" + ENV[k.texEnv[u]];
     if (k.fog) s += std::string(" fog:") + FOG[k.fog];
+    if (k.alphaToCoverage) s += " alpha-to-coverage";
+    if (k.coverageMask) s += " sample-coverage";
+    if (k.alphaToOne) s += " alpha-to-one";
     if (k.alphaTest()) s += " alphatest";
     if (k.stencil) s += " stencil";
     if (k.depthTest()) s += " depth";

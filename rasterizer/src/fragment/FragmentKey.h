@@ -11,7 +11,10 @@
 //   - a stencil test that can neither fail nor write is no test;
 //   - ALWAYS as alpha function, COPY as logic op, and blending with
 //     ONE, ZERO, ADD for colour and alpha, are off; a logic op turns blending
-//     off (§4.1.9); MIN and MAX ignore their factors (stored as NONE).
+//     off (§4.1.9); MIN and MAX ignore their factors (stored as NONE);
+//   - the multisample coverage operations exist only with per-sample coverage
+//     (a multisampled target and GL_MULTISAMPLE on, §4.1.3), alpha-to-one only
+//     with colour out, and a sample coverage mask keeping every sample is none.
 //
 // The key selects the fragment program (ProgramCache) and names its stages.
 #pragma once
@@ -49,6 +52,12 @@ struct FragmentKey {
     /// (BlendEquation); all NONE: no blending.
     std::uint8_t blend[6] = {NONE, NONE, NONE, NONE, NONE, NONE};
     std::uint8_t logicOp = NONE;      ///< LogicOp; NONE: off
+    // Multisampling (§3.2, §4.1.3)
+    std::uint8_t samples = 1;         ///< the target's samples per pixel
+    bool sampleCoverage = false;      ///< per-sample coverage (GL_MULTISAMPLE on a multisampled target)
+    bool alphaToCoverage = false;     ///< these three only with sampleCoverage
+    bool alphaToOne = false;
+    bool coverageMask = false;        ///< glSampleCoverage's mask keeps fewer than all samples
 
     bool operator==(const FragmentKey&) const = default;
 

@@ -12,7 +12,8 @@
 //
 // Stages, in GLES 1.1 order (§3.7–§4.1): interpolation (perspective-correct
 // varyings, screen-linear depth) → texture environment per unit (TexEnv.h) →
-// fog (Fog.h) → [scissor: already in the coverage mask] → alpha test →
+// fog (Fog.h) → [scissor: already in the coverage mask] → multisample
+// coverage operations → alpha test →
 // stencil test → depth test and write → blending (Blend.h) → dithering and
 // conversion to the colour format (format/ColorPixel.h) → logic op → colour
 // write mask → store.
@@ -26,6 +27,7 @@
 #include "fragment/stages/TexEnv.h"
 #include "format/ColorPixel.h"
 #include "format/DepthStencil.h"
+#include "raster/SamplePattern.h"
 #include "raster/TriangleTraversal.h"
 #include "setup/TriangleSetup.h"
 #include "texture/Sampler.h"
@@ -75,14 +77,21 @@ struct GenericSpec {
     static bool dither(const FragmentKey& k) noexcept { return k.dither; }
     static bool logicOp(const FragmentKey& k) noexcept { return k.logic(); }
     static bool fullMask(const FragmentKey&) noexcept { return false; }
+    static int samples(const FragmentKey& k) noexcept { return k.samples; }
+    static bool sampleCoverage(const FragmentKey& k) noexcept { return k.sampleCoverage; }
+    static bool alphaToCoverage(const FragmentKey& k) noexcept { return k.alphaToCoverage; }
+    static bool alphaToOne(const FragmentKey& k) noexcept { return k.alphaToOne; }
+    static bool coverageMask(const FragmentKey& k) noexcept { return k.coverageMask; }
 };
 
 /// Shades quad (x, y)…(x+1, y+1). `e[p][i]` is the unbiased value of edge i at
 /// pixel p (0 top-left, 1 top-right, 2 bottom-left, 3 bottom-right); bit p of
-/// `mask` says pixel p is covered (and inside target and scissor).
+/// `mask` says pixel p is covered (and inside target and scissor); with
+/// per-sample coverage, bit s of sampleMask[p] says its sample s is (else null).
 template <class Spec>
 inline void shadeQuad(const SetupTriangle& tri, const DrawState& ds, const Surfaces& target, int x, int y,
-                      const std::int64_t e[4][3], unsigned mask, FragmentCounters& counters) noexcept {
+                      const std::int64_t e[4][3], unsigned mask, const std::uint8_t* sampleMask,
+                      FragmentCounters& counters) noexcept {
     const FragmentKey& key = ds.key;
     const PipelineState& st = ds.state;
     const int nv = ds.varyingCount;
@@ -167,70 +176,127 @@ inline void shadeQuad(const SetupTriangle& tri, const DrawState& ds, const Surfa
             }
         }
 
+        // Multisample fragment operations (§4.1.3): the samples the fragment
+        // covers, masked by alpha-to-coverage and the sample coverage value;
+        // alpha-to-one after. One sample per pixel: sample 0 is the pixel.
+        unsigned samples = 1u;
+        if (Spec::samples(key) > 1) {
+            samples = Spec::sampleCoverage(key) ? sampleMask[p] : firstSamples(MAX_SAMPLES);
+            if (Spec::alphaToCoverage(key))
+                samples &= firstSamples(static_cast<int>(saturate(c[3]) * static_cast<float>(MAX_SAMPLES) + 0.5f));
+            if (Spec::coverageMask(key)) samples &= ds.sampleCoverageMask;
+            if (!samples) continue;
+            if (Spec::alphaToOne(key)) c[3] = 1.0f;
+        }
+
         // Alpha test (§4.1.4): the reference is clamped and converted to 8 bits
         // (on every colour format), so compare 8-bit values.
         if (Spec::alphaTest(key) && !compare(st.alphaFunc, toUnorm8(c[3]), ds.alphaRef)) continue;
 
-        // Stencil test (§4.1.5), then the depth test: the stencil value is
-        // updated by the face's fail, depth-fail or depth-pass operation, with
-        // the write mask. (ref & mask) func (stored & mask); a disabled or absent
-        // depth test counts as passed.
-        if (Spec::stencil(key)) {
-            const int f = tri.backFacing ? 1 : 0;
-            const StencilFaceState& face = tri.backFacing ? st.stencil.back : st.stencil.front;
-            const std::uint8_t stored = loadStencil(target, px, py);
-            const std::uint8_t valueMask = ds.stencilValueMask[f], ref = ds.stencilRef[f];
-            StencilOp op = face.depthPass;
-            bool pass = compare(face.func, static_cast<std::uint8_t>(ref & valueMask),
-                                static_cast<std::uint8_t>(stored & valueMask));
-            if (!pass) {
-                op = face.fail;
-            } else if (Spec::depthTest(key) &&
-                       !depthTestWrite(target.depth, px, py, depth[p], st.depthFunc, true, false)) {
-                op = face.depthFail;
-                pass = false;
+        bool anyWritten = false;
+        for (int smp = 0; smp < Spec::samples(key); ++smp) {
+            if (!(samples & (1u << smp))) continue;
+            // The sample's column in its plane's row (Surface.h) and its depth:
+            // at the sample with per-sample coverage, else the pixel centre's.
+            const int col = px * Spec::samples(key) + smp;
+            double z = depth[p];
+            if (needDepth && Spec::samples(key) > 1 && Spec::sampleCoverage(key)) {
+                const double l0 = static_cast<double>(atSample(tri.edge[0], e[p][0], smp)) * tri.invArea2;
+                const double l1 = static_cast<double>(atSample(tri.edge[1], e[p][1], smp)) * tri.invArea2;
+                const double l2 = static_cast<double>(atSample(tri.edge[2], e[p][2], smp)) * tri.invArea2;
+                z = l0 * tri.z[0] + l1 * tri.z[1] + l2 * tri.z[2] + tri.depthOffset;
             }
-            if (op != StencilOp::Keep)
-                storeStencil(target, px, py, applyStencilOp(op, stored, ref), ds.stencilWriteMask[f]);
-            if (!pass) continue;
-            // Passed both: write depth (M3G: even with the depth test off).
-            if (Spec::depthWrite(key)) depthTestWrite(target.depth, px, py, depth[p], st.depthFunc, false, true);
-        } else if ((Spec::depthTest(key) || Spec::depthWrite(key)) &&
-                   !depthTestWrite(target.depth, px, py, depth[p], st.depthFunc, Spec::depthTest(key),
-                                   Spec::depthWrite(key))) {
-            // Depth test (§4.1.5). M3G's rule: depth is written when depthWrite is
-            // set even if the test is disabled; without a depth plane neither
-            // happens. The depth is clamped and quantized to the plane's format
-            // first, so the compare is between stored values (format/DepthStencil.h).
-            continue;
-        }
 
-        ++written;
-        if (!Spec::colorOut(key)) continue;
+            // Stencil test (§4.1.5), then the depth test: the stencil value is
+            // updated by the face's fail, depth-fail or depth-pass operation, with
+            // the write mask. (ref & mask) func (stored & mask); a disabled or absent
+            // depth test counts as passed.
+            if (Spec::stencil(key)) {
+                const int f = tri.backFacing ? 1 : 0;
+                const StencilFaceState& face = tri.backFacing ? st.stencil.back : st.stencil.front;
+                const std::uint8_t stored = loadStencil(target, col, py);
+                const std::uint8_t valueMask = ds.stencilValueMask[f], ref = ds.stencilRef[f];
+                StencilOp op = face.depthPass;
+                bool pass = compare(face.func, static_cast<std::uint8_t>(ref & valueMask),
+                                    static_cast<std::uint8_t>(stored & valueMask));
+                if (!pass) {
+                    op = face.fail;
+                } else if (Spec::depthTest(key) &&
+                           !depthTestWrite(target.depth, col, py, z, st.depthFunc, true, false)) {
+                    op = face.depthFail;
+                    pass = false;
+                }
+                if (op != StencilOp::Keep)
+                    storeStencil(target, col, py, applyStencilOp(op, stored, ref), ds.stencilWriteMask[f]);
+                if (!pass) continue;
+                // Passed both: write depth (M3G: even with the depth test off).
+                if (Spec::depthWrite(key)) depthTestWrite(target.depth, col, py, z, st.depthFunc, false, true);
+            } else if ((Spec::depthTest(key) || Spec::depthWrite(key)) &&
+                       !depthTestWrite(target.depth, col, py, z, st.depthFunc, Spec::depthTest(key),
+                                       Spec::depthWrite(key))) {
+                // Depth test (§4.1.5). M3G's rule: depth is written when depthWrite is
+                // set even if the test is disabled; without a depth plane neither
+                // happens. The depth is clamped and quantized to the plane's format
+                // first, so the compare is between stored values (format/DepthStencil.h).
+                continue;
+            }
 
-        // Blending (§4.1.7) on the destination as the format reads it, then
-        // conversion with or without dithering (§4.1.8), the logic op on the
-        // stored bits (§4.1.9, replacing blending), the write mask (§4.2.2).
-        std::uint8_t* dst = target.color.pixels + static_cast<std::size_t>(py) * target.color.rowStride +
-                            static_cast<std::size_t>(px) * static_cast<std::size_t>(layout.bytes);
-        const bool readsDst = Spec::blend(key) || Spec::logicOp(key) || !Spec::fullMask(key);
-        const std::uint32_t old = readsDst ? loadRaw(layout, dst) : 0u;
-        const float threshold = ditherThreshold(Spec::dither(key), px, py);
-        std::uint32_t value;
-        if (Spec::blend(key)) {
-            float s[4], d[4], out[4];
-            for (int k = 0; k < 4; ++k) s[k] = saturate(c[k]);
-            unpackColor(layout, old, d);
-            applyBlend(st.blend, s, d, ds.blendColor, out);
-            value = packColor(layout, out, threshold);
-        } else {
-            value = packColor(layout, c, threshold);
+            anyWritten = true;
+            if (!Spec::colorOut(key)) continue;
+
+            // Blending (§4.1.7) on the destination as the format reads it, then
+            // conversion with or without dithering (§4.1.8, by pixel), the logic op
+            // on the stored bits (§4.1.9, replacing blending), the write mask (§4.2.2).
+            std::uint8_t* dst = target.color.pixels + static_cast<std::size_t>(py) * target.color.rowStride +
+                                static_cast<std::size_t>(col) * static_cast<std::size_t>(layout.bytes);
+            const bool readsDst = Spec::blend(key) || Spec::logicOp(key) || !Spec::fullMask(key);
+            const std::uint32_t old = readsDst ? loadRaw(layout, dst) : 0u;
+            const float threshold = ditherThreshold(Spec::dither(key), px, py);
+            std::uint32_t value;
+            if (Spec::blend(key)) {
+                float s[4], d[4], out[4];
+                for (int k = 0; k < 4; ++k) s[k] = saturate(c[k]);
+                unpackColor(layout, old, d);
+                applyBlend(st.blend, s, d, ds.blendColor, out);
+                value = packColor(layout, out, threshold);
+            } else {
+                value = packColor(layout, c, threshold);
+            }
+            if (Spec::logicOp(key)) value = applyLogicOp(st.logicOp, value, old);
+            storeRaw(layout, dst, Spec::fullMask(key) ? value : maskedStore(old, value, ds.colorWriteBits));
         }
-        if (Spec::logicOp(key)) value = applyLogicOp(st.logicOp, value, old);
-        storeRaw(layout, dst, Spec::fullMask(key) ? value : maskedStore(old, value, ds.colorWriteBits));
+        if (anyWritten) ++written;
     }
     counters.shaded += shaded;
     counters.written += written;
+}
+
+/// Per-sample coverage (multisampled target, GL_MULTISAMPLE on): every 2×2
+/// quad of r, aligned to even coordinates, with each pixel's mask of covered
+/// samples (SamplePattern.h); a pixel is shaded when any sample is covered.
+/// Plain rather than hierarchical: the multisampled path is the quality option.
+template <class Spec>
+void rasterizeSamples(const SetupTriangle& tri, const DrawState& ds, const PixelRect& r, const Surfaces& target,
+                      FragmentCounters& counters) {
+    const EdgeFunction(&edge)[3] = tri.edge;
+    for (int y = r.y0 & ~1; y <= r.y1; y += 2)
+        for (int x = r.x0 & ~1; x <= r.x1; x += 2) {
+            std::int64_t e[4][3];
+            std::uint8_t sampleMask[4] = {};
+            unsigned mask = 0;
+            for (int p = 0; p < 4; ++p) {
+                const int px = x + (p & 1), py = y + (p >> 1);
+                for (int k = 0; k < 3; ++k) e[p][k] = edge[k].at(px, py);
+                if (px < r.x0 || px > r.x1 || py < r.y0 || py > r.y1) continue;
+                for (int smp = 0; smp < MAX_SAMPLES; ++smp) {
+                    bool in = true;
+                    for (int k = 0; k < 3; ++k) in = in && edge[k].covers(atSample(edge[k], e[p][k], smp));
+                    if (in) sampleMask[p] = static_cast<std::uint8_t>(sampleMask[p] | (1u << smp));
+                }
+                if (sampleMask[p]) mask |= 1u << p;
+            }
+            if (mask) shadeQuad<Spec>(tri, ds, target, x, y, e, mask, sampleMask, counters);
+        }
 }
 
 /// The whole program: coverage by the hierarchical traversal
@@ -240,6 +306,10 @@ inline void shadeQuad(const SetupTriangle& tri, const DrawState& ds, const Surfa
 template <class Spec>
 void rasterizeWith(const SetupTriangle& tri, const DrawState& ds, const PixelRect& r, const Surfaces& target,
                    FragmentCounters& counters) {
+    if (Spec::samples(ds.key) > 1 && Spec::sampleCoverage(ds.key)) {
+        rasterizeSamples<Spec>(tri, ds, r, target, counters);
+        return;
+    }
     const EdgeFunction(&edge)[3] = tri.edge;
     traverseTriangle(edge, edgesFitInt32(edge), r, [&](int x, int y, unsigned mask) {
         std::int64_t e[4][3];
@@ -250,7 +320,7 @@ void rasterizeWith(const SetupTriangle& tri, const DrawState& ds, const PixelRec
             e[2][k] = v + edge[k].b;
             e[3][k] = v + edge[k].a + edge[k].b;
         }
-        shadeQuad<Spec>(tri, ds, target, x, y, e, mask, counters);
+        shadeQuad<Spec>(tri, ds, target, x, y, e, mask, nullptr, counters);
     });
 }
 

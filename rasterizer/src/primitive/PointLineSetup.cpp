@@ -59,7 +59,7 @@ const SetupTriangle* setupFixed(const DrawState& ds, const PixelRect& clipRect, 
     const std::int64_t area2 = (px[1] - px[0]) * (py[2] - py[0]) - (py[1] - py[0]) * (px[2] - px[0]);
     if (area2 == 0) return nullptr;
     OrientedTriangle ot;
-    if (!orientTriangle(px, py, area2, clipRect, ot)) return nullptr;
+    if (!orientTriangle(px, py, area2, clipRect, sampleMargin(ds), ot)) return nullptr;
     const int* order = ot.order;
 
     SetupTriangle* tri = arena.make<SetupTriangle>();

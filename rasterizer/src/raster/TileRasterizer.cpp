@@ -14,22 +14,28 @@ void clearRect(const ClearCommand& cmd, const PixelRect& r, const Surfaces& targ
     if (cmd.color && target.color.pixels) {
         // The clear colour converted to the format (format/ColorPixel.h); with
         // dithering per pixel, else once. Only the write mask's bits change.
+        // Every sample of a pixel is cleared alike (samples sit side by side, Surface.h).
         const ColorLayout l = colorLayout(target.color.format);
         const std::uint32_t bits = writeBits(l, cmd.colorMask);
         const std::uint32_t flat = packColor(l, cmd.colorValue, ditherThreshold(false, 0, 0));
+        const int n = target.samples;
         for (int y = r.y0; y <= r.y1; ++y) {
             std::uint8_t* row = target.color.pixels + static_cast<std::size_t>(y) * target.color.rowStride;
             for (int x = r.x0; x <= r.x1; ++x) {
-                std::uint8_t* p = row + static_cast<std::size_t>(x) * static_cast<std::size_t>(l.bytes);
                 const std::uint32_t v = cmd.dither ? packColor(l, cmd.colorValue, ditherThreshold(true, x, y)) : flat;
-                storeRaw(l, p, maskedStore(loadRaw(l, p), v, bits));
+                for (int s = 0; s < n; ++s) {
+                    std::uint8_t* p = row + static_cast<std::size_t>(x * n + s) * static_cast<std::size_t>(l.bytes);
+                    storeRaw(l, p, maskedStore(loadRaw(l, p), v, bits));
+                }
             }
         }
     }
     // Depth quantized to the plane's format; stencil in D24S8's low byte or the
-    // separate D32FS8 plane (format/DepthStencil.h).
+    // separate D32FS8 plane (format/DepthStencil.h); the columns of all samples.
+    const int n = target.samples;
     if (cmd.depth || cmd.stencil)
-        clearDepthStencil(target, r.x0, r.y0, r.x1, r.y1, cmd.depth, cmd.depthValue, cmd.stencil, cmd.stencilValue);
+        clearDepthStencil(target, r.x0 * n, r.y0, r.x1 * n + n - 1, r.y1, cmd.depth, cmd.depthValue, cmd.stencil,
+                          cmd.stencilValue);
 }
 
 void rasterizeTriangle(const SetupTriangle& tri, const DrawState& state, const PixelRect& tileRect,

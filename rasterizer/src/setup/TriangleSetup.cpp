@@ -3,6 +3,8 @@
 // submitting thread, so tile workers only ever read the results.
 #include "setup/TriangleSetup.h"
 
+#include "raster/SamplePattern.h"
+
 #include "format/DepthStencil.h"
 #include "vertex/Clipper.h"
 
@@ -73,8 +75,12 @@ ViewportTransform makeViewportTransform(const Viewport& viewport) noexcept {
     return vt;
 }
 
+std::int64_t sampleMargin(const DrawState& draw) noexcept {
+    return draw.sampleCoverage ? MAX_SAMPLE_OFFSET : 0;
+}
+
 bool orientTriangle(const std::int64_t fx[3], const std::int64_t fy[3], std::int64_t area2,
-                    const PixelRect& clipRect, OrientedTriangle& out) noexcept {
+                    const PixelRect& clipRect, std::int64_t margin, OrientedTriangle& out) noexcept {
     // Orient positively (EdgeFunction.h): swap vertices 1 and 2 when needed.
     out.order[0] = 0;
     out.order[1] = area2 < 0 ? 2 : 1;
@@ -86,9 +92,10 @@ bool orientTriangle(const std::int64_t fx[3], const std::int64_t fy[3], std::int
     }
 
     // Bounding box of the pixel centres that can be covered: the centre of pixel
-    // p is 256·p + 128, so p ≥ ceil((min − 128)/256) and p ≤ floor((max − 128)/256).
-    const std::int64_t minX = std::min({x[0], x[1], x[2]}), maxX = std::max({x[0], x[1], x[2]});
-    const std::int64_t minY = std::min({y[0], y[1], y[2]}), maxY = std::max({y[0], y[1], y[2]});
+    // p is 256·p + 128, so p ≥ ceil((min − 128)/256) and p ≤ floor((max − 128)/256);
+    // samples up to `margin` from the centre widen the box by that much.
+    const std::int64_t minX = std::min({x[0], x[1], x[2]}) - margin, maxX = std::max({x[0], x[1], x[2]}) + margin;
+    const std::int64_t minY = std::min({y[0], y[1], y[2]}) - margin, maxY = std::max({y[0], y[1], y[2]}) + margin;
     PixelRect box;
     box.x0 = static_cast<int>(std::clamp<std::int64_t>(-floorDiv(FIXED_HALF - minX, FIXED_ONE), -1, MAX_TARGET_SIZE));
     box.y0 = static_cast<int>(std::clamp<std::int64_t>(-floorDiv(FIXED_HALF - minY, FIXED_ONE), -1, MAX_TARGET_SIZE));
@@ -143,7 +150,7 @@ const SetupTriangle* setupTriangle(const ViewportTransform& vt, const PixelRect&
     if (draw.state.cull == CullMode::Front && frontFacing) return nullptr;
 
     OrientedTriangle ot;
-    if (!orientTriangle(fx, fy, area2, clipRect, ot)) return nullptr;
+    if (!orientTriangle(fx, fy, area2, clipRect, sampleMargin(draw), ot)) return nullptr;
     const int* order = ot.order;
 
     // --- Edges, depth, varyings ----------------------------------------------------

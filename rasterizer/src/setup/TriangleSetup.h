@@ -66,9 +66,14 @@ struct OrientedTriangle {
 };
 
 /// Orients the snapped triangle (fx, fy) of doubled signed area `area2` ≠ 0.
+/// `margin` (fixed units) widens the candidate box for samples off the centre
+/// (raster/SamplePattern.h: MAX_SAMPLE_OFFSET with per-sample coverage, else 0).
 /// Returns false when no candidate pixel remains inside clipRect.
 bool orientTriangle(const std::int64_t fx[3], const std::int64_t fy[3], std::int64_t area2,
-                    const PixelRect& clipRect, OrientedTriangle& out) noexcept;
+                    const PixelRect& clipRect, std::int64_t margin, OrientedTriangle& out) noexcept;
+
+/// The candidate-box margin a draw needs (see orientTriangle).
+std::int64_t sampleMargin(const DrawState& draw) noexcept;
 
 /// Sets up one triangle. `provoking` holds the front and back colours (8 floats)
 /// of the primitive's provoking vertex for flat shading. Returns null when the

@@ -12,8 +12,9 @@
 
 namespace tessera::rast {
 
-/// Smooth, perspective-correct, no fog, alpha test, stencil, dither or logic op,
-/// every channel of format F written; `Textured`: unit 0 alone, MODULATE.
+/// One sample per pixel; smooth, perspective-correct, no fog, alpha test, stencil,
+/// dither or logic op, every channel of format F written; `Textured`: unit 0
+/// alone, MODULATE.
 template <ColorFormat F, bool Textured, bool DepthTest, bool DepthWrite, bool Blend>
 struct FastSpec {
     static constexpr ColorFormat format(const FragmentKey&) noexcept { return F; }
@@ -32,13 +33,19 @@ struct FastSpec {
     static constexpr bool dither(const FragmentKey&) noexcept { return false; }
     static constexpr bool logicOp(const FragmentKey&) noexcept { return false; }
     static constexpr bool fullMask(const FragmentKey&) noexcept { return true; }
+    static constexpr int samples(const FragmentKey&) noexcept { return 1; }
+    static constexpr bool sampleCoverage(const FragmentKey&) noexcept { return false; }
+    static constexpr bool alphaToCoverage(const FragmentKey&) noexcept { return false; }
+    static constexpr bool alphaToOne(const FragmentKey&) noexcept { return false; }
+    static constexpr bool coverageMask(const FragmentKey&) noexcept { return false; }
 
     static bool matches(const FragmentKey& k) noexcept {
         const ColorLayout l = colorLayout(F);
         std::uint8_t all = 0;
         for (int ch = 0; ch < 4; ++ch)
             if (l.bits[ch]) all = static_cast<std::uint8_t>(all | (1u << ch));
-        if (k.colorFormat != static_cast<std::uint8_t>(F) || k.colorMask != all || k.dither) return false;
+        if (k.colorFormat != static_cast<std::uint8_t>(F) || k.colorMask != all || k.dither || k.samples != 1)
+            return false;
         if (!k.color || !k.smooth || !k.perspective || k.fog != 0 || k.alphaTest() || k.stencil || k.logic())
             return false;
         for (int u = 0; u < MAX_TEXTURE_UNITS; ++u)
