@@ -19,6 +19,10 @@ add_executable(rasterizer_tests
   FragmentProgramTest.cpp
   AlphaScissorTest.cpp
   MultisampleTest.cpp
+  FormatTarget.h
+  ColorFormatTest.cpp
+  DitherTest.cpp
+  BlendTableTest.cpp
 )
 target_link_libraries(rasterizer_tests PRIVATE tessera::rasterizer tessera_test_reference tessera_test_main)
 tessera_set_warnings(rasterizer_tests)
