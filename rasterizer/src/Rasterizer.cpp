@@ -136,9 +136,24 @@ DrawState* Rasterizer::Impl::makeDrawState(const DrawCommand& cmd) {
         n += 3;
         ++ds->activeUnits;
     }
-    if (st.fog != FogMode::None) {
+    // Fog: the interpolated |z_eye| or per-vertex factor; radial per fragment
+    // reads the eye position instead (exact: it is linear over the triangle).
+    const bool radialFog = st.fog != FogMode::None && !st.fogPerVertex && st.fogDistance == FogDistance::Radial;
+    if (st.fog != FogMode::None && !radialFog) {
         ds->fogOffset = n;
         n += 1;
+    }
+    const bool perPixel = perPixelLighting(st);
+    if (radialFog || perPixel) {
+        ds->eyeOffset = n;
+        n += 3;
+    }
+    if (perPixel) {
+        ds->normalOffset = n;
+        n += 3;
+        LightingSetup* lighting = scene.arena().make<LightingSetup>();
+        prepareLighting(st, u, *lighting);
+        ds->lighting = lighting;
     }
     ds->varyingCount = n;
 

@@ -22,6 +22,10 @@ public:
     void setLinear(float near, float far) { near_ = near; far_ = far; touch(); }
     float getNearDistance() const noexcept { return near_; }
     float getFarDistance() const noexcept { return far_; }
+    /// The fog factor f at eye distance `distance` (1 = no fog, 0 = the fog colour):
+    /// the rasterizer's own function (<rasterizer/FogFunction.h>), so plots and
+    /// tests see exactly what fragments get.
+    float factor(float distance) const noexcept;
 
 private:
     Mode mode_ = LINEAR;

@@ -43,6 +43,9 @@ enum class TexFilter : std::uint8_t {
 enum class TexWrap : std::uint8_t { Repeat, ClampToEdge, MirroredRepeat };
 
 enum class FogMode : std::uint8_t { None, Linear, Exp, Exp2 };
+/// The eye distance fog is computed from (§3.8 allows either): |z_eye| (GL's
+/// usual approximation) or the radial distance |(x, y, z)_eye| from the eye.
+enum class FogDistance : std::uint8_t { EyeZ, Radial };
 
 /// The 16 logical operations of §4.1.9 (glLogicOp), on the colour buffer's bits:
 /// s is the fragment's colour converted to the buffer's format, d the stored one.
@@ -106,13 +109,25 @@ struct PipelineState {
     bool localViewer = false;          ///< GL_LIGHT_MODEL_LOCAL_VIEWER (M3G localCameraLighting)
     bool colorMaterial = false;        ///< vertex colour tracks ambient and diffuse
     bool normalize = true;             ///< GL_NORMALIZE
+    /// GL_RESCALE_NORMAL: transformed normals multiplied by 1/|third row of the
+    /// inverse model-view| (undoing a uniform scale), cheaper than normalizing;
+    /// with GL_NORMALIZE on as well, normalizing wins.
+    bool rescaleNormal = false;
+    /// Quality option: the lighting equation per fragment from interpolated eye
+    /// position and normal (renormalized) instead of per vertex. Smooth shading
+    /// only (flat shading lights the provoking vertex).
+    bool perPixelLighting = false;
     int lightCount = 0;                ///< lights [0, lightCount) of Uniforms::lights are on
 
     // Texturing (§3.7)
     std::array<TextureUnitState, MAX_TEXTURE_UNITS> textureUnits{};
 
-    // Fog (§3.8), evaluated per fragment from the eye-space distance |z_eye|
+    // Fog (§3.8): per fragment from the interpolated eye distance (exact: |z_eye|
+    // and the eye position are linear over a triangle), or as the fast option
+    // per vertex, the factor interpolated.
     FogMode fog = FogMode::None;
+    FogDistance fogDistance = FogDistance::EyeZ;
+    bool fogPerVertex = false;
 
     // Multisampling (§3.2, §4.1.3); only with a multisampled target (Surfaces::samples > 1).
     /// GL_MULTISAMPLE: off, a multisampled target is rasterized with one sample

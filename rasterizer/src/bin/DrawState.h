@@ -7,6 +7,7 @@
 #pragma once
 
 #include "fragment/FragmentKey.h"
+#include "vertex/Lighting.h"
 #include "vertex/Clipper.h"
 
 #include <rasterizer/PipelineState.h>
@@ -27,7 +28,9 @@ struct DrawState {
     // -1 marks an attribute that is not interpolated for this draw.
     int colorOffset = -1;                       ///< RGBA, smooth shading only
     int texOffset[MAX_TEXTURE_UNITS] = {-1, -1, -1, -1}; ///< (s, t, q) per active unit
-    int fogOffset = -1;                         ///< |z_eye|, fog on only
+    int fogOffset = -1;                         ///< |z_eye|, or the factor with fogPerVertex
+    int eyeOffset = -1;                         ///< eye (x, y, z): radial fog per fragment, per-pixel lighting
+    int normalOffset = -1;                      ///< eye-space normal: per-pixel lighting
     int varyingCount = 0;                       ///< floats per vertex
 
     // --- Fragment values (the "dynamic" part, GLES 1.1 §3.7–§4.1) -------------
@@ -49,6 +52,7 @@ struct DrawState {
     std::uint8_t sampleCoverageMask = 0xF;      ///< glSampleCoverage's mask of samples
     UserClipPlanes clipPlanes;                  ///< enabled user planes (§2.11), eye space
     int activeUnits = 0;                        ///< count of units with a texture
+    const LightingSetup* lighting = nullptr;    ///< per-pixel lighting only (frame arena)
 
     // --- The fragment program (fragment/ProgramCache.h) ------------------------
     FragmentKey key;                            ///< canonical; what the program may assume

@@ -61,13 +61,19 @@ FragmentKey makeFragmentKey(const DrawState& ds, const Surfaces& target) noexcep
 
     if (k.color) {
         k.smooth = ds.colorOffset >= 0;
+        k.perPixelLighting = ds.lighting != nullptr;
         for (int u = 0; u < MAX_TEXTURE_UNITS; ++u)
             if (ds.texOffset[u] >= 0) k.texEnv[u] = u8(st.textureUnits[static_cast<std::size_t>(u)].envMode);
         k.perspective = st.perspectiveCorrection && ds.varyingCount > 0;
     }
     if (k.hasColor()) {
         // Fog changes colour only, never alpha (§3.8).
-        if (ds.fogOffset >= 0) k.fog = u8(st.fog);
+        if (st.fog != FogMode::None) {
+            k.fog = u8(st.fog);
+            k.fogSource = u8(st.fogPerVertex                            ? FogSource::VertexFactor
+                             : st.fogDistance == FogDistance::Radial ? FogSource::Radial
+                                                                     : FogSource::EyeZ);
+        }
         k.dither = st.dither;
         if (st.logicOpEnabled && st.logicOp != LogicOp::Copy) {
             k.logicOp = u8(st.logicOp);
@@ -104,12 +110,14 @@ std::string stageList(const FragmentKey& k) {
     static constexpr const char* ENV[] = {"replace", "modulate", "decal", "blend", "add"};
     static constexpr const char* FOG[] = {"none", "linear", "exp", "exp2"};
     static constexpr const char* FORMAT[] = {"rgba8", "rgb8", "rgb565", "rgba4444", "rgba5551", "l8", "a8"};
+    static constexpr const char* FOG_SOURCE[] = {"", ":radial", ":vertex"};
     std::string s = k.sampleCoverage ? "interpolate samples:" + std::to_string(k.samples)
                     : k.samples > 1       ? "interpolate samples:" + std::to_string(k.samples) + ":centre"
                                           : std::string("interpolate");
+    if (k.perPixelLighting) s += " lighting";
     for (int u = 0; u < MAX_TEXTURE_UNITS; ++u)
         if (k.textured(u)) s += " texture" + std::to_string(u) + ":" + ENV[k.texEnv[u]];
-    if (k.fog) s += std::string(" fog:") + FOG[k.fog];
+    if (k.fog) s += std::string(" fog:") + FOG[k.fog] + FOG_SOURCE[k.fogSource];
     if (k.alphaToCoverage) s += " alpha-to-coverage";
     if (k.coverageMask) s += " sample-coverage";
     if (k.alphaToOne) s += " alpha-to-one";

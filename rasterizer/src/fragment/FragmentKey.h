@@ -32,6 +32,10 @@ namespace tessera::rast {
 
 struct DrawState;
 
+/// Where a fragment's fog comes from: the interpolated |z_eye|, the length of
+/// the interpolated eye position (radial), or the interpolated per-vertex factor.
+enum class FogSource : std::uint8_t { EyeZ, Radial, VertexFactor };
+
 struct FragmentKey {
     static constexpr std::uint8_t NONE = 0xFF;
 
@@ -42,7 +46,9 @@ struct FragmentKey {
     bool smooth = false;              ///< interpolated colour (else the provoking vertex's)
     bool perspective = false;         ///< perspective-correct varyings
     std::uint8_t texEnv[MAX_TEXTURE_UNITS] = {NONE, NONE, NONE, NONE}; ///< TexEnvMode per active unit
+    bool perPixelLighting = false;    ///< the lighting equation per fragment
     std::uint8_t fog = 0;             ///< FogMode (None = 0)
+    std::uint8_t fogSource = 0;       ///< FogSource: where the fog distance or factor comes from
     std::uint8_t alphaFunc = NONE;    ///< CompareFunc; NONE: no alpha test
     bool stencil = false;
     std::uint8_t depthFunc = NONE;    ///< CompareFunc; NONE: no depth test

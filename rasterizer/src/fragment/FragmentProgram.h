@@ -11,7 +11,8 @@
 // construction — and tests/rasterizer/FragmentProgramTest.cpp checks it.
 //
 // Stages, in GLES 1.1 order (§3.7–§4.1): interpolation (perspective-correct
-// varyings, screen-linear depth) → texture environment per unit (TexEnv.h) →
+// varyings, screen-linear depth) → [per-pixel lighting] → texture environment
+// per unit (TexEnv.h) →
 // fog (Fog.h) → [scissor: already in the coverage mask] → multisample
 // coverage operations → alpha test →
 // stencil test → depth test and write → blending (Blend.h) → dithering and
@@ -31,6 +32,7 @@
 #include "raster/TriangleTraversal.h"
 #include "setup/TriangleSetup.h"
 #include "texture/Sampler.h"
+#include "vertex/Lighting.h"
 
 #include <rasterizer/Surface.h>
 
@@ -69,6 +71,8 @@ struct GenericSpec {
     static bool textured(const FragmentKey& k, int u) noexcept { return k.textured(u); }
     static TexEnvMode envMode(const FragmentKey& k, int u) noexcept { return static_cast<TexEnvMode>(k.texEnv[u]); }
     static FogMode fog(const FragmentKey& k) noexcept { return static_cast<FogMode>(k.fog); }
+    static FogSource fogSource(const FragmentKey& k) noexcept { return static_cast<FogSource>(k.fogSource); }
+    static bool perPixelLighting(const FragmentKey& k) noexcept { return k.perPixelLighting; }
     static bool alphaTest(const FragmentKey& k) noexcept { return k.alphaTest(); }
     static bool stencil(const FragmentKey& k) noexcept { return k.stencil; }
     static bool depthTest(const FragmentKey& k) noexcept { return k.depthTest(); }
@@ -95,7 +99,7 @@ inline void shadeQuad(const SetupTriangle& tri, const DrawState& ds, const Surfa
     const FragmentKey& key = ds.key;
     const PipelineState& st = ds.state;
     const int nv = ds.varyingCount;
-    constexpr int MAX_VARYINGS = 4 + 3 * MAX_TEXTURE_UNITS + 1;
+    constexpr int MAX_VARYINGS = 4 + 3 * MAX_TEXTURE_UNITS + 1 + 3 + 3; // colour, units, fog, eye, normal
     static_assert(MAX_VARYINGS <= 32);
 
     // --- Interpolation for all four pixels (helpers included) --------------------
@@ -161,6 +165,20 @@ inline void shadeQuad(const SetupTriangle& tri, const DrawState& ds, const Surfa
             } else {
                 for (int k = 0; k < 4; ++k) c[k] = tri.flatColor[k];
             }
+            // Per-pixel lighting: the §2.12.1 equation at the interpolated eye
+            // position with the renormalized interpolated normal (negated on a
+            // two-sided back face); the interpolated colour is the unlit vertex
+            // colour colour material reads.
+            if (Spec::perPixelLighting(key)) {
+                const float* eyeP = &var[p][ds.eyeOffset];
+                float n[3] = {var[p][ds.normalOffset], var[p][ds.normalOffset + 1], var[p][ds.normalOffset + 2]};
+                const float len2 = n[0] * n[0] + n[1] * n[1] + n[2] * n[2];
+                const float inv = len2 > 0.0f && std::isfinite(len2) ? 1.0f / std::sqrt(len2) : 0.0f;
+                const float sign = tri.backFacing && st.twoSidedLighting ? -inv : inv;
+                for (float& v : n) v *= sign;
+                const float base[4] = {c[0], c[1], c[2], c[3]};
+                lightPoint(*ds.lighting, eyeP, n, base, c);
+            }
             // Texture environments, unit by unit (§3.7.12).
             for (int u = 0; u < MAX_TEXTURE_UNITS; ++u) {
                 if (!Spec::textured(key, u)) continue;
@@ -171,7 +189,16 @@ inline void shadeQuad(const SetupTriangle& tri, const DrawState& ds, const Surfa
             }
             // Fog (§3.8).
             if (Spec::fog(key) != FogMode::None) {
-                const float f = fogFactor(Spec::fog(key), var[p][ds.fogOffset], ds.fogStart, ds.fogEnd, ds.fogDensity);
+                float f;
+                if (Spec::fogSource(key) == FogSource::VertexFactor) {
+                    f = saturate(var[p][ds.fogOffset]);
+                } else {
+                    const float z = Spec::fogSource(key) == FogSource::Radial
+                                        ? radialDistance(var[p][ds.eyeOffset], var[p][ds.eyeOffset + 1],
+                                                         var[p][ds.eyeOffset + 2])
+                                        : var[p][ds.fogOffset];
+                    f = fogFactor(Spec::fog(key), z, ds.fogStart, ds.fogEnd, ds.fogDensity);
+                }
                 applyFog(f, ds.fogColor, c);
             }
         }

@@ -40,16 +40,6 @@ bool finite(const ShadedVertex& v) noexcept {
            std::isfinite(v.clip[3]);
 }
 
-/// The draw's varyings of one vertex, front colour (points and lines have no back face).
-void fillVaryings(const DrawState& ds, const ShadedVertex& v, float* dst) noexcept {
-    if (ds.colorOffset >= 0)
-        for (int c = 0; c < 4; ++c) dst[ds.colorOffset + c] = v.attr[ATTR_COLOR + c];
-    for (int u = 0; u < MAX_TEXTURE_UNITS; ++u)
-        if (ds.texOffset[u] >= 0)
-            for (int c = 0; c < 3; ++c) dst[ds.texOffset[u] + c] = v.attr[ATTR_TEX + 3 * u + c];
-    if (ds.fogOffset >= 0) dst[ds.fogOffset] = v.attr[ATTR_FOG_Z];
-}
-
 /// A triangle from fixed-point corners; `var[i]` are corner i's varyings
 /// (ds.varyingCount floats, arena-owned). Null when the area is zero or no
 /// candidate pixel remains. Same box, edge and orientation rules as setupTriangle().
@@ -132,7 +122,7 @@ int drawPoint(const DrawState& ds, const Uniforms& u, const ShadedVertex& v, con
     const double cx = static_cast<double>(c.x) / FIXED_ONE, cy = static_cast<double>(c.y) / FIXED_ONE;
     for (int k = 0; k < 4; ++k) {
         qv[k] = scene.arena().makeArray<float>(static_cast<std::size_t>(n));
-        fillVaryings(ds, faded, qv[k]);
+        gatherVaryings(ds, faded, false, qv[k]);
         if (!sprite) continue;
         // OES_point_sprite coordinates at this corner: linear across the square,
         // so the fragment stage's interpolation reproduces them at every centre.
@@ -175,8 +165,8 @@ int drawLine(const DrawState& ds, const Uniforms& u, const ShadedVertex& a0, con
     const int n = ds.varyingCount;
     float* va = scene.arena().makeArray<float>(static_cast<std::size_t>(n));
     float* vb = scene.arena().makeArray<float>(static_cast<std::size_t>(n));
-    fillVaryings(ds, a, va);
-    fillVaryings(ds, b, vb);
+    gatherVaryings(ds, a, false, va);
+    gatherVaryings(ds, b, false, vb);
     float* qv[4] = {va, vb, vb, va};
     // Provoking vertex: the segment's second vertex as submitted (§2.13.7).
     return binQuad(ds, clipRect, qx, qy, qz, qw, qv, b0.attr + ATTR_COLOR, scene);

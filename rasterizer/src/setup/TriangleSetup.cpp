@@ -111,6 +111,20 @@ bool orientTriangle(const std::int64_t fx[3], const std::int64_t fy[3], std::int
     return true;
 }
 
+void gatherVaryings(const DrawState& draw, const ShadedVertex& v, bool back, float* dst) noexcept {
+    const int colorSrc = back ? ATTR_BACK_COLOR : ATTR_COLOR;
+    if (draw.colorOffset >= 0)
+        for (int c = 0; c < 4; ++c) dst[draw.colorOffset + c] = v.attr[colorSrc + c];
+    for (int u = 0; u < MAX_TEXTURE_UNITS; ++u)
+        if (draw.texOffset[u] >= 0)
+            for (int c = 0; c < 3; ++c) dst[draw.texOffset[u] + c] = v.attr[ATTR_TEX + 3 * u + c];
+    if (draw.fogOffset >= 0) dst[draw.fogOffset] = v.attr[ATTR_FOG];
+    if (draw.eyeOffset >= 0)
+        for (int c = 0; c < 3; ++c) dst[draw.eyeOffset + c] = v.attr[ATTR_EYE + c];
+    if (draw.normalOffset >= 0)
+        for (int c = 0; c < 3; ++c) dst[draw.normalOffset + c] = v.attr[ATTR_NORMAL + c];
+}
+
 const SetupTriangle* setupTriangle(const ViewportTransform& vt, const PixelRect& clipRect,
                                    const DrawState& draw, const ShadedVertex& v0,
                                    const ShadedVertex& v1, const ShadedVertex& v2,
@@ -186,21 +200,11 @@ const SetupTriangle* setupTriangle(const ViewportTransform& vt, const PixelRect&
 
     // Two-sided lighting (§2.12.1): back-facing polygons take the back colour.
     const bool useBack = draw.state.lighting && draw.state.twoSidedLighting && !frontFacing;
-    const int colorSrc = useBack ? ATTR_BACK_COLOR : ATTR_COLOR;
     for (int c = 0; c < 4; ++c) tri->flatColor[c] = provoking[(useBack ? 4 : 0) + c];
 
     const int n = draw.varyingCount;
     float* var = arena.makeArray<float>(static_cast<std::size_t>(3 * n));
-    for (int i = 0; i < 3; ++i) {
-        const ShadedVertex& v = *in[order[i]];
-        float* dst = var + i * n;
-        if (draw.colorOffset >= 0)
-            for (int c = 0; c < 4; ++c) dst[draw.colorOffset + c] = v.attr[colorSrc + c];
-        for (int u = 0; u < MAX_TEXTURE_UNITS; ++u)
-            if (draw.texOffset[u] >= 0)
-                for (int c = 0; c < 3; ++c) dst[draw.texOffset[u] + c] = v.attr[ATTR_TEX + 3 * u + c];
-        if (draw.fogOffset >= 0) dst[draw.fogOffset] = v.attr[ATTR_FOG_Z];
-    }
+    for (int i = 0; i < 3; ++i) gatherVaryings(draw, *in[order[i]], useBack, var + i * n);
     tri->varyings = var;
     return tri;
 }

@@ -75,6 +75,10 @@ bool orientTriangle(const std::int64_t fx[3], const std::int64_t fy[3], std::int
 /// The candidate-box margin a draw needs (see orientTriangle).
 std::int64_t sampleMargin(const DrawState& draw) noexcept;
 
+/// The draw's varyings of one vertex (DrawState's layout), with the back colour
+/// when `back` (two-sided lighting of a back face).
+void gatherVaryings(const DrawState& draw, const ShadedVertex& v, bool back, float* dst) noexcept;
+
 /// Sets up one triangle. `provoking` holds the front and back colours (8 floats)
 /// of the primitive's provoking vertex for flat shading. Returns null when the
 /// triangle is culled: zero area, facing culled, or no candidate pixel.

@@ -127,23 +127,26 @@ void prepareLighting(const PipelineState& state, const Uniforms& u, LightingSetu
     }
 }
 
+void lightPoint(const LightingSetup& s, const float V[3], const float n[3], const float vertexColor[4],
+                float out[4]) noexcept {
+    const float* acm = s.colorMaterial ? vertexColor : s.ambient;
+    const float* dcm = s.colorMaterial ? vertexColor : s.diffuse;
+    float rgb[3];
+    shade(s, V, n, acm, dcm, rgb);
+    for (int c = 0; c < 3; ++c) out[c] = clamp01(rgb[c]);
+    out[3] = clamp01(dcm[3]);
+}
+
 void lightVertex(const LightingSetup& s, const float eye[4], const float normal[3],
                  const float vertexColor[4], float front[4], float* back) noexcept {
     // V as a point: divide by w (GL lights homogeneous eye positions).
     float V[3] = {eye[0], eye[1], eye[2]};
     if (eye[3] != 0.0f && eye[3] != 1.0f)
         for (int k = 0; k < 3; ++k) V[k] /= eye[3];
-    const float* acm = s.colorMaterial ? vertexColor : s.ambient;
-    const float* dcm = s.colorMaterial ? vertexColor : s.diffuse;
-    float rgb[3];
-    shade(s, V, normal, acm, dcm, rgb);
-    for (int c = 0; c < 3; ++c) front[c] = clamp01(rgb[c]);
-    front[3] = clamp01(dcm[3]);
+    lightPoint(s, V, normal, vertexColor, front);
     if (back) {
         const float minusN[3] = {-normal[0], -normal[1], -normal[2]};
-        shade(s, V, minusN, acm, dcm, rgb);
-        for (int c = 0; c < 3; ++c) back[c] = clamp01(rgb[c]);
-        back[3] = front[3];
+        lightPoint(s, V, minusN, vertexColor, back);
     }
 }
 

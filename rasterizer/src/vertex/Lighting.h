@@ -30,6 +30,11 @@ struct LightingSetup {
     float sceneAmbient[4] = {};    ///< a_cs, the light-model ambient
 };
 
+/// Whether the fragments light (PipelineState::perPixelLighting): smooth shading only.
+inline bool perPixelLighting(const PipelineState& st) noexcept {
+    return st.lighting && st.perPixelLighting && st.shadeModel == ShadeModel::Smooth;
+}
+
 void prepareLighting(const PipelineState& state, const Uniforms& uniforms, LightingSetup& out) noexcept;
 
 /// Lights one vertex. `eye` is the eye-space position, `normal` the eye-space
@@ -39,5 +44,10 @@ void prepareLighting(const PipelineState& state, const Uniforms& uniforms, Light
 /// [0, 1]; alpha is the diffuse alpha (§2.12.1).
 void lightVertex(const LightingSetup& setup, const float eye[4], const float normal[3],
                  const float vertexColor[4], float front[4], float* back) noexcept;
+
+/// The same equation for one side at eye-space point V (already divided by w)
+/// with normal n (the caller negates it for a back face): per-pixel lighting.
+void lightPoint(const LightingSetup& setup, const float V[3], const float n[3], const float vertexColor[4],
+                float out[4]) noexcept;
 
 } // namespace tessera::rast

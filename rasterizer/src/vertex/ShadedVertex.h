@@ -16,12 +16,19 @@ namespace tessera::rast {
 /// | ATTR_COLOR        | 4      | primary (front) colour RGBA, clamped to [0, 1]  |
 /// | ATTR_BACK_COLOR   | 4      | back colour (two-sided lighting only)          |
 /// | ATTR_TEX + 3·unit | 3      | (s, t, q) after the texture matrix             |
-/// | ATTR_FOG_Z        | 1      | eye-space distance |z_eye| for fog (§3.8)       |
+/// | ATTR_FOG          | 1      | fog: |z_eye| (§3.8), or with fogPerVertex the factor f |
+/// | ATTR_EYE          | 3      | eye-space position (x, y, z)/w: radial fog, per-pixel lighting |
+/// | ATTR_NORMAL       | 3      | eye-space normal, per-pixel lighting only      |
+///
+/// With per-pixel lighting the colours are the vertex colour, unlit (colour
+/// material reads it per fragment), front and back alike.
 inline constexpr int ATTR_COLOR = 0;
 inline constexpr int ATTR_BACK_COLOR = 4;
 inline constexpr int ATTR_TEX = 8;
-inline constexpr int ATTR_FOG_Z = ATTR_TEX + 3 * MAX_TEXTURE_UNITS;
-inline constexpr int ATTR_COUNT = ATTR_FOG_Z + 1;
+inline constexpr int ATTR_FOG = ATTR_TEX + 3 * MAX_TEXTURE_UNITS;
+inline constexpr int ATTR_EYE = ATTR_FOG + 1;
+inline constexpr int ATTR_NORMAL = ATTR_EYE + 3;
+inline constexpr int ATTR_COUNT = ATTR_NORMAL + 3;
 
 struct ShadedVertex {
     float clip[4];          ///< x, y, z, w in clip space

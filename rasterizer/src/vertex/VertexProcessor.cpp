@@ -2,6 +2,8 @@
 // element (row r, column c) is m[4·c + r].
 #include "vertex/VertexProcessor.h"
 
+#include <rasterizer/FogFunction.h>
+
 #include <cmath>
 
 namespace tessera::rast {
@@ -74,6 +76,14 @@ void VertexProcessor::run(int first, int last) noexcept {
 
     const bool lighting = st.lighting;
     const bool twoSided = lighting && st.twoSidedLighting;
+    const bool perPixel = lighting && perPixelLighting(st); // the fragments light
+    // GL_RESCALE_NORMAL (§2.12.1): f = 1/|third row of M⁻¹| = 1/|third column of
+    // the normal matrix|; normalizing supersedes it.
+    float rescale = 1.0f;
+    if (lighting && st.rescaleNormal && !st.normalize) {
+        const float len2 = nm[0][2] * nm[0][2] + nm[1][2] * nm[1][2] + nm[2][2] * nm[2][2];
+        if (len2 > 0.0f && std::isfinite(len2)) rescale = 1.0f / std::sqrt(len2);
+    }
     const float currentColor[4] = {u.color[0], u.color[1], u.color[2], u.color[3]};
     const float currentNormal[4] = {u.normal[0], u.normal[1], u.normal[2], 0.0f};
 
@@ -114,7 +124,8 @@ void VertexProcessor::run(int first, int last) noexcept {
                 for (int k = 0; k < 3; ++k) nObj[k] = currentNormal[k];
             }
             float n[3];
-            for (int r = 0; r < 3; ++r) n[r] = nm[r][0] * nObj[0] + nm[r][1] * nObj[1] + nm[r][2] * nObj[2];
+            for (int r = 0; r < 3; ++r)
+                n[r] = rescale * (nm[r][0] * nObj[0] + nm[r][1] * nObj[1] + nm[r][2] * nObj[2]);
             if (st.normalize) {
                 const float len2 = n[0] * n[0] + n[1] * n[1] + n[2] * n[2];
                 // A zero normal stays zero (and a non-finite one becomes zero):
@@ -126,8 +137,13 @@ void VertexProcessor::run(int first, int last) noexcept {
                     n[0] = n[1] = n[2] = 0.0f;
                 }
             }
-            lightVertex(mLighting, eye, n, color, v.attr + ATTR_COLOR,
-                        twoSided ? v.attr + ATTR_BACK_COLOR : nullptr);
+            if (perPixel) {
+                for (int k = 0; k < 3; ++k) v.attr[ATTR_NORMAL + k] = n[k];
+                for (int k = 0; k < 4; ++k) v.attr[ATTR_COLOR + k] = v.attr[ATTR_BACK_COLOR + k] = clamp01(color[k]);
+            } else {
+                lightVertex(mLighting, eye, n, color, v.attr + ATTR_COLOR,
+                            twoSided ? v.attr + ATTR_BACK_COLOR : nullptr);
+            }
         } else {
             for (int k = 0; k < 4; ++k) v.attr[ATTR_COLOR + k] = clamp01(color[k]);
         }
@@ -148,10 +164,16 @@ void VertexProcessor::run(int first, int last) noexcept {
             v.attr[ATTR_TEX + 3 * t + 2] = out[3];
         }
 
-        // Fog distance (§3.8): the eye-space |z| (GL allows this approximation of
-        // the Euclidean distance), from the homogeneous eye position.
-        const float ez = (eye[3] != 0.0f && eye[3] != 1.0f) ? eye[2] / eye[3] : eye[2];
-        v.attr[ATTR_FOG_Z] = std::fabs(ez);
+        // The eye position as a point (radial fog, per-pixel lighting) and the fog
+        // distance (§3.8): |z_eye| (GL's approximation of the Euclidean distance)
+        // or radial; with fogPerVertex the factor itself. Radial in double: its
+        // squares overflow float long before the coordinates do.
+        const float iw = (eye[3] != 0.0f && eye[3] != 1.0f) ? 1.0f / eye[3] : 1.0f;
+        for (int k = 0; k < 3; ++k) v.attr[ATTR_EYE + k] = eye[k] * iw;
+        const float dist = st.fogDistance == FogDistance::Radial
+                               ? radialDistance(v.attr[ATTR_EYE], v.attr[ATTR_EYE + 1], v.attr[ATTR_EYE + 2])
+                               : std::fabs(v.attr[ATTR_EYE + 2]);
+        v.attr[ATTR_FOG] = st.fogPerVertex ? fogFactor(st.fog, dist, u.fogStart, u.fogEnd, u.fogDensity) : dist;
     }
 }
 

@@ -25,6 +25,8 @@ struct FastSpec {
     static constexpr bool textured(const FragmentKey&, int u) noexcept { return Textured && u == 0; }
     static constexpr TexEnvMode envMode(const FragmentKey&, int) noexcept { return TexEnvMode::Modulate; }
     static constexpr FogMode fog(const FragmentKey&) noexcept { return FogMode::None; }
+    static constexpr FogSource fogSource(const FragmentKey&) noexcept { return FogSource::EyeZ; }
+    static constexpr bool perPixelLighting(const FragmentKey&) noexcept { return false; }
     static constexpr bool alphaTest(const FragmentKey&) noexcept { return false; }
     static constexpr bool stencil(const FragmentKey&) noexcept { return false; }
     static constexpr bool depthTest(const FragmentKey&) noexcept { return DepthTest; }
@@ -46,7 +48,8 @@ struct FastSpec {
             if (l.bits[ch]) all = static_cast<std::uint8_t>(all | (1u << ch));
         if (k.colorFormat != static_cast<std::uint8_t>(F) || k.colorMask != all || k.dither || k.samples != 1)
             return false;
-        if (!k.color || !k.smooth || !k.perspective || k.fog != 0 || k.alphaTest() || k.stencil || k.logic())
+        if (!k.color || !k.smooth || !k.perspective || k.fog != 0 || k.alphaTest() || k.stencil || k.logic() ||
+            k.perPixelLighting)
             return false;
         for (int u = 0; u < MAX_TEXTURE_UNITS; ++u)
             if (k.textured(u) != textured(k, u)) return false;
