@@ -11,7 +11,7 @@ using rast::BlendFactor;
 namespace {
 render::CompiledAppearance compile(const Appearance& a) {
     render::GeometryCache cache;
-    return render::compileAppearance(a, {}, cache);
+    return render::compileAppearance(a, {}, nullptr, RenderQuality{}, cache);
 }
 } // namespace
 
@@ -146,7 +146,7 @@ TEST_CASE("AppearanceCompiler: AMBIENT lights sum into the light-model ambient",
     Appearance a;
     a.setMaterial(std::make_shared<Material>());
     render::GeometryCache cache;
-    const auto c = render::compileAppearance(a, lights, cache);
+    const auto c = render::compileAppearance(a, lights, nullptr, RenderQuality{}, cache);
     REQUIRE(c.state.lightCount == 8);
     REQUIRE(c.uniforms.lightModelAmbient[0] == Approx(0.6f));
     REQUIRE(c.uniforms.lightModelAmbient[1] == Approx(0.6f));

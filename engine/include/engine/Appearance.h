@@ -31,6 +31,10 @@ public:
     const Ref<Material>& getMaterial() const noexcept { return material_; }
     void setFog(Ref<Fog> f) { fog_ = std::move(f); touch(); }
     const Ref<Fog>& getFog() const noexcept { return fog_; }
+    /// Without a Fog of its own, an appearance takes the World's fog unless this is
+    /// off (GLTF-MAPPING.md: a material's `fog: null`). Default on.
+    void setSceneFogEnable(bool on) { sceneFog_ = on; touch(); }
+    bool isSceneFogEnabled() const noexcept { return sceneFog_; }
     /// Expects 0 ≤ unit < MAX_TEXTURE_UNITS.
     void setTexture(int unit, Ref<Texture2D> texture);
     const Ref<Texture2D>& getTexture(int unit) const;
@@ -43,6 +47,7 @@ private:
     Ref<PolygonMode> polygon_;
     Ref<Material> material_;
     Ref<Fog> fog_;
+    bool sceneFog_ = true;
     std::array<Ref<Texture2D>, MAX_TEXTURE_UNITS> textures_{};
 };
 

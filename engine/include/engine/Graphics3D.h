@@ -7,8 +7,10 @@
 //     g3d.render(world);              // background, then every visible submesh
 //     g3d.releaseTarget();            // image now holds the picture
 //
-// The depth buffer is owned by Graphics3D and kept between bindTarget calls of
-// the same size.
+// The depth buffer is owned by Graphics3D; bindTarget() sets it to 1 (a fresh
+// target, GLTF-MAPPING.md §3.7). render(World) clears as the World's
+// Background says — colour (or the background image) and depth each if enabled;
+// without a Background, colour (0, 0, 0, 0) and depth, as M3G's default.
 #pragma once
 
 #include <engine/Image2D.h>
@@ -27,6 +29,18 @@ struct RenderStats {
     std::uint64_t trianglesClipped = 0;
     std::uint64_t fragmentsShaded = 0;
     std::uint64_t fragmentsWritten = 0;
+};
+
+/// Quality options of the fixed-function pipeline (what the accuracy report
+/// measures): none changes what a scene means, only how exactly it is computed.
+struct RenderQuality {
+    enum FogDistance { EYE_Z, RADIAL };
+    /// The lighting equation per fragment instead of per vertex (smooth shading).
+    bool perPixelLighting = false;
+    /// Fog from |z_eye| (GL's usual choice) or the radial distance to the camera.
+    FogDistance fogDistance = EYE_Z;
+    /// Fog factor per vertex, interpolated (the fast option) instead of per fragment.
+    bool perVertexFog = false;
 };
 
 class Graphics3D {
@@ -51,6 +65,9 @@ public:
     /// Renders `world` from its active camera. Throws IllegalState when no target is
     /// bound or the world has no active camera in it.
     void render(World& world);
+
+    void setQuality(const RenderQuality& quality) noexcept;
+    const RenderQuality& getQuality() const noexcept;
 
     const RenderStats& getStats() const noexcept;
     int getThreadCount() const noexcept;

@@ -1,8 +1,10 @@
-// World: the root Group of a scene, with the active camera and a background.
+// World: the root Group of a scene, with the active camera, a background and
+// the scene's default fog (for appearances without a Fog of their own).
 #pragma once
 
 #include <engine/Background.h>
 #include <engine/Camera.h>
+#include <engine/Fog.h>
 #include <engine/Group.h>
 
 namespace tessera {
@@ -14,12 +16,17 @@ public:
     Camera* getActiveCamera() const noexcept { return activeCamera_; }
     void setBackground(Ref<Background> bg) { background_ = std::move(bg); touch(); }
     const Ref<Background>& getBackground() const noexcept { return background_; }
+    /// The scene default fog (GLTF-MAPPING.md: the scene's `fog`): applies to every
+    /// appearance that has no Fog and does not opt out (Appearance::setSceneFogEnable).
+    void setFog(Ref<Fog> fog) { fog_ = std::move(fog); touch(); }
+    const Ref<Fog>& getFog() const noexcept { return fog_; }
 
     std::vector<Object3D*> getReferences() const override;
 
 private:
     Camera* activeCamera_ = nullptr; // owned by the tree, not by the world directly
     Ref<Background> background_;
+    Ref<Fog> fog_;
 };
 
 } // namespace tessera

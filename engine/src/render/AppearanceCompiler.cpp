@@ -69,7 +69,7 @@ rast::TexEnvMode envMode(Texture2D::Function f) {
 } // namespace
 
 CompiledAppearance compileAppearance(const Appearance& app, const std::vector<const CollectedLight*>& lights,
-                                     GeometryCache& geometry) {
+                                     const Fog* sceneFog, const RenderQuality& quality, GeometryCache& geometry) {
     CompiledAppearance out;
     rast::PipelineState& s = out.state;
     rast::Uniforms& u = out.uniforms;
@@ -91,6 +91,7 @@ CompiledAppearance compileAppearance(const Appearance& app, const std::vector<co
     // (see LightCollector.h), the other lights take GL light slots.
     if (const auto& m = app.getMaterial()) {
         s.lighting = true;
+        s.perPixelLighting = quality.perPixelLighting;
         s.twoSidedLighting = pm.isTwoSidedLightingEnabled();
         s.localViewer = pm.isLocalCameraLightingEnabled();
         s.colorMaterial = m->isVertexColorTrackingEnabled();
@@ -130,8 +131,9 @@ CompiledAppearance compileAppearance(const Appearance& app, const std::vector<co
         if (t->getCoordinateSet() >= 0) out.coordSet[i] = t->getCoordinateSet();
     }
 
-    // Fog (GLES 1.1 §3.8).
-    if (const auto& f = app.getFog()) {
+    // Fog (GLES 1.1 §3.8): the appearance's own, else the scene's unless it opts out.
+    const Fog* fog = app.getFog() ? app.getFog().get() : (app.isSceneFogEnabled() ? sceneFog : nullptr);
+    if (const Fog* f = fog) {
         switch (f->getMode()) {
         case Fog::LINEAR: s.fog = rast::FogMode::Linear; break;
         case Fog::EXPONENTIAL: s.fog = rast::FogMode::Exp; break;
@@ -141,6 +143,9 @@ CompiledAppearance compileAppearance(const Appearance& app, const std::vector<co
         u.fogStart = f->getNearDistance();
         u.fogEnd = f->getFarDistance();
         u.fogDensity = f->getDensity();
+        s.fogDistance = quality.fogDistance == RenderQuality::RADIAL ? rast::FogDistance::Radial
+                                                                      : rast::FogDistance::EyeZ;
+        s.fogPerVertex = quality.perVertexFog;
     }
 
     // CompositingMode (null: M3G's defaults).

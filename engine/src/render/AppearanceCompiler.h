@@ -9,6 +9,7 @@
 #include "render/LightCollector.h"
 
 #include <engine/Appearance.h>
+#include <engine/Graphics3D.h>
 
 #include <rasterizer/DrawCommand.h>
 
@@ -23,8 +24,9 @@ struct CompiledAppearance {
     std::array<int, rast::MAX_TEXTURE_UNITS> coordSet{};
 };
 
-/// `lights`: this frame's lights (already filtered by scope by the caller).
+/// `lights`: this frame's lights (already filtered by scope by the caller);
+/// `sceneFog`: the World's default fog (may be null); `quality`: Graphics3D's.
 CompiledAppearance compileAppearance(const Appearance& appearance, const std::vector<const CollectedLight*>& lights,
-                                     GeometryCache& geometry);
+                                     const Fog* sceneFog, const RenderQuality& quality, GeometryCache& geometry);
 
 } // namespace tessera::render

@@ -14,7 +14,11 @@
 
 #include <rasterizer/Rasterizer.h>
 
+#include <glm/common.hpp>
 #include <glm/gtc/matrix_inverse.hpp>
+
+#include <algorithm>
+#include <cmath>
 
 namespace tessera {
 
@@ -27,8 +31,9 @@ struct Graphics3D::Impl {
     Image2D* target = nullptr;
     bool depthEnabled = true;
     std::vector<float> depth;
-    std::vector<std::uint8_t> scratch; // RGBA staging for RGB targets
     rast::Viewport viewport;
+    RenderQuality quality;
+    const Fog* sceneFog = nullptr;     // the World's default fog, this frame
     RenderStats stats;
     std::vector<float> colorScratch;   // per-draw colours scaled by the alpha factor
 
@@ -37,6 +42,7 @@ struct Graphics3D::Impl {
     }
     void drawItem(const render::RenderItem& item, const std::vector<render::CollectedLight>& lights,
                   const glm::mat4& projection);
+    void applyBackground(const Background* bg, const rast::Surfaces& surfaces);
 };
 
 using render::toRast;
@@ -51,6 +57,8 @@ void Graphics3D::bindTarget(Image2D& target, bool depthBuffer) {
                           "the target must be an RGBA or RGB image");
     impl_->target = &target;
     impl_->depthEnabled = depthBuffer;
+    // A fresh target's depth is 1 (GLTF-MAPPING.md §3.7), whatever the Background says.
+    if (depthBuffer) impl_->depth.assign(static_cast<std::size_t>(target.getWidth()) * target.getHeight(), 1.0f);
     impl_->viewport = {0, 0, target.getWidth(), target.getHeight(), impl_->viewport.depthNear,
                        impl_->viewport.depthFar};
 }
@@ -74,8 +82,64 @@ void Graphics3D::setDepthRange(float near, float far) {
     impl_->viewport.depthFar = far;
 }
 
+void Graphics3D::setQuality(const RenderQuality& quality) noexcept { impl_->quality = quality; }
+const RenderQuality& Graphics3D::getQuality() const noexcept { return impl_->quality; }
+
 const RenderStats& Graphics3D::getStats() const noexcept { return impl_->stats; }
 int Graphics3D::getThreadCount() const noexcept { return impl_->rasterizer.threadCount(); }
+
+void Graphics3D::Impl::applyBackground(const Background* bg, const rast::Surfaces& surfaces) {
+    if (!bg) return;
+    // Clears of the viewport, in the target's formats, before the frame's draws:
+    // colour (or the image, which covers every viewport pixel) and depth.
+    const int x0 = std::max(viewport.x, 0), y0 = std::max(viewport.y, 0);
+    const int x1 = std::min(viewport.x + viewport.width, surfaces.width);
+    const int y1 = std::min(viewport.y + viewport.height, surfaces.height);
+    if (x0 >= x1 || y0 >= y1) return;
+    if (bg->isDepthClearEnabled() && depthEnabled)
+        for (int y = y0; y < y1; ++y)
+            std::fill_n(depth.begin() + static_cast<std::ptrdiff_t>(y) * surfaces.width + x0, x1 - x0, 1.0f);
+    if (!bg->isColorClearEnabled()) return;
+    const int bpp = surfaces.color.format == rast::ColorFormat::RGBA8 ? 4 : 3;
+    const glm::vec4 c = glm::clamp(bg->getColor(), 0.0f, 1.0f);
+    const std::uint8_t clearColor[4] = {render::toUnorm8(c.r), render::toUnorm8(c.g), render::toUnorm8(c.b),
+                                        render::toUnorm8(c.a)};
+    const Image2D* image = bg->getImage().get();
+    const int iw = image ? image->getWidth() : 0, ih = image ? image->getHeight() : 0;
+    const int ibpp = image ? Image2D::bytesPerPixel(image->getFormat()) : 0;
+    // Pixel (px, py) of the viewport shows image texel floor(crop + (p + ½)·crop size / viewport size)
+    // (NEAREST at the centre), wrapped (REPEAT) or the colour (BORDER) outside.
+    auto texel = [](int i, int size, bool repeat, bool& inside) {
+        if (repeat) return ((i % size) + size) % size;
+        inside = inside && i >= 0 && i < size;
+        return i;
+    };
+    for (int y = y0; y < y1; ++y) {
+        std::uint8_t* row = surfaces.color.pixels + static_cast<std::size_t>(y) * surfaces.color.rowStride;
+        for (int x = x0; x < x1; ++x) {
+            std::uint8_t* dst = row + static_cast<std::size_t>(x) * static_cast<std::size_t>(bpp);
+            const std::uint8_t* src = clearColor;
+            std::uint8_t rgba[4];
+            if (image && bg->getCropWidth() > 0 && bg->getCropHeight() > 0) {
+                const double u = bg->getCropX() + (x - viewport.x + 0.5) * bg->getCropWidth() / viewport.width;
+                const double v = bg->getCropY() + (y - viewport.y + 0.5) * bg->getCropHeight() / viewport.height;
+                bool inside = true;
+                const int ix = texel(static_cast<int>(std::floor(u)), iw, bg->getImageModeX() == Background::REPEAT, inside);
+                const int iy = texel(static_cast<int>(std::floor(v)), ih, bg->getImageModeY() == Background::REPEAT, inside);
+                if (inside) {
+                    const std::uint8_t* p = image->pixels().data() +
+                                            (static_cast<std::size_t>(iy) * iw + ix) * static_cast<std::size_t>(ibpp);
+                    rgba[0] = p[0];
+                    rgba[1] = p[1];
+                    rgba[2] = p[2];
+                    rgba[3] = ibpp == 4 ? p[3] : 255;
+                    src = rgba;
+                }
+            }
+            for (int k = 0; k < bpp; ++k) dst[k] = src[k];
+        }
+    }
+}
 
 void Graphics3D::Impl::drawItem(const render::RenderItem& item, const std::vector<render::CollectedLight>& lights,
                                 const glm::mat4& projection) {
@@ -91,7 +155,7 @@ void Graphics3D::Impl::drawItem(const render::RenderItem& item, const std::vecto
     for (const auto& l : lights)
         if (l.scope & item.scope) inScope.push_back(&l);
 
-    render::CompiledAppearance c = render::compileAppearance(app, inScope, geometry);
+    render::CompiledAppearance c = render::compileAppearance(app, inScope, sceneFog, quality, geometry);
     rast::DrawCommand cmd;
     cmd.state = c.state;
     cmd.uniforms = c.uniforms;
@@ -156,37 +220,31 @@ void Graphics3D::render(World& world) {
     const float aspect = float(d.viewport.width) / float(d.viewport.height);
     const glm::mat4 projection = camera->getProjection(aspect);
 
+    // The target is the image itself: RGBA8, or RGB8 (no alpha plane: the
+    // destination alpha blending sees is 1, as GL has it).
     Image2D& target = *d.target;
     const int w = target.getWidth(), h = target.getHeight();
     rast::Surfaces surfaces;
     surfaces.width = w;
     surfaces.height = h;
     const bool rgba = target.getFormat() == Image2D::RGBA;
-    if (rgba) {
-        surfaces.color = {target.editPixels().data(), static_cast<std::size_t>(w) * 4};
-    } else {
-        d.scratch.assign(static_cast<std::size_t>(w) * h * 4, 0);
-        surfaces.color = {d.scratch.data(), static_cast<std::size_t>(w) * 4};
-    }
+    surfaces.color = {target.editPixels().data(), static_cast<std::size_t>(w) * (rgba ? 4 : 3),
+                      rgba ? rast::ColorFormat::RGBA8 : rast::ColorFormat::RGB8};
     if (d.depthEnabled) {
-        d.depth.resize(static_cast<std::size_t>(w) * h);
+        d.depth.resize(static_cast<std::size_t>(w) * h, 1.0f);
         surfaces.depth = {d.depth.data(), static_cast<std::size_t>(w)};
     }
+    d.sceneFog = world.getFog().get();
 
+    d.applyBackground(world.getBackground().get(), surfaces);
     d.rasterizer.beginFrame(surfaces, d.viewport);
-    // GLTF-MAPPING.md §3.7: every frame starts from colour (0,0,0,0) and depth 1;
-    // then the background applies (M3G's default Background clears both).
-    rast::ClearParams clear;
-    clear.colorValue = {0, 0, 0, 0};
-    clear.depth = d.depthEnabled;
-    d.rasterizer.clear(clear);
-    if (const auto& bg = world.getBackground()) {
-        rast::ClearParams b;
-        b.color = bg->isColorClearEnabled();
-        b.depth = false;
-        const glm::vec4 c = bg->getColor();
-        b.colorValue = {c.r, c.g, c.b, c.a};
-        if (b.color) d.rasterizer.clear(b);
+    if (!world.getBackground()) { // M3G: no Background clears colour to (0, 0, 0, 0) and depth
+        rast::ClearParams clear;
+        clear.colorValue = {0, 0, 0, 0};
+        clear.depth = d.depthEnabled;
+        clear.scissorTest = true;
+        clear.scissor = {d.viewport.x, d.viewport.y, d.viewport.width, d.viewport.height};
+        d.rasterizer.clear(clear);
     }
 
     d.geometry.collectGarbage();
@@ -194,12 +252,6 @@ void Graphics3D::render(World& world) {
     d.queue.build(world, view, d.geometry);
     for (const auto& item : d.queue.items()) d.drawItem(item, lights, projection);
     d.rasterizer.finish();
-
-    if (!rgba) {
-        auto& px = target.editPixels();
-        for (std::size_t i = 0; i < static_cast<std::size_t>(w) * h; ++i)
-            for (int k = 0; k < 3; ++k) px[i * 3 + k] = d.scratch[i * 4 + k];
-    }
 
     const rast::FrameStats& fs = d.rasterizer.stats();
     d.stats.drawCalls = fs.drawCalls;

@@ -4,6 +4,8 @@
 
 #include <rasterizer/Uniforms.h>
 
+#include <cstdint>
+
 #include <glm/mat4x4.hpp>
 #include <glm/vec4.hpp>
 
@@ -18,5 +20,11 @@ inline rast::Mat4 toRast(const glm::mat4& m) noexcept {
 }
 
 inline rast::Vec4 toRast(const glm::vec4& v) noexcept { return {v.r, v.g, v.b, v.a}; }
+
+/// A colour channel in [0, 1] as the rasterizer stores it: round(255·c) (§2.13.9).
+inline std::uint8_t toUnorm8(float c) noexcept {
+    const float s = c > 0.0f ? (c < 1.0f ? c : 1.0f) : 0.0f;
+    return static_cast<std::uint8_t>(s * 255.0f + 0.5f);
+}
 
 } // namespace tessera::render
