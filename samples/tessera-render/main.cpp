@@ -1,7 +1,8 @@
 // tessera-render: renders one glTF 2.0 file (.gltf or .glb) to an image file.
 //
 //     tessera-render SCENE.gltf|SCENE.glb -o OUT.png [--size WxH] [--threads N]
-//                    [--camera INDEX|NAME] [--repeat N]
+//                    [--camera INDEX|NAME] [--repeat N] [--per-pixel-lighting]
+//                    [--fog-distance z|radial] [--per-vertex-fog]
 //
 // Exit status: 0 on success; 2 for bad input (a file the importer refuses, or a
 // bad command line) with one line on stderr naming the file, the JSON path and
@@ -25,12 +26,16 @@ namespace {
 
 constexpr const char* USAGE =
     "usage: tessera-render SCENE.gltf|SCENE.glb -o OUT.png [--size WxH] [--threads N]\n"
-    "                      [--camera INDEX|NAME] [--repeat N]\n"
+    "                      [--camera INDEX|NAME] [--repeat N] [--per-pixel-lighting]\n"
+    "                      [--fog-distance z|radial] [--per-vertex-fog]\n"
     "  -o, --output FILE   image to write (format from the extension: .png, .exr, .tif, ...)\n"
     "  --size WxH          image size in pixels (default 512x512)\n"
     "  --threads N         rendering threads (default: every hardware thread; 0 = calling thread)\n"
     "  --camera INDEX|NAME camera by index in traversal order or by name (default: the first)\n"
     "  --repeat N          render N frames and print the median time per frame\n"
+    "  --per-pixel-lighting  the lighting equation per fragment (quality option)\n"
+    "  --fog-distance z|radial  fog from |z_eye| (default) or the distance to the camera\n"
+    "  --per-vertex-fog    fog factor per vertex, interpolated (fast option)\n"
     "  -h, --help          print this help\n";
 
 struct UsageError {
@@ -43,6 +48,7 @@ struct Options {
     int threads = -1;
     std::optional<std::string> camera;
     int repeat = 0;
+    tessera::RenderQuality quality;
 };
 
 bool parseInt(const std::string& s, int& out) {
@@ -78,6 +84,15 @@ Options parseArguments(int argc, char** argv, bool& help) {
                 throw UsageError{"--threads wants a number ≥ 0, not '" + v + "'"};
         } else if (a == "--camera") {
             o.camera = value(i, a);
+        } else if (a == "--per-pixel-lighting") {
+            o.quality.perPixelLighting = true;
+        } else if (a == "--per-vertex-fog") {
+            o.quality.perVertexFog = true;
+        } else if (a == "--fog-distance") {
+            const std::string v = value(i, a);
+            if (v == "z") o.quality.fogDistance = tessera::RenderQuality::EYE_Z;
+            else if (v == "radial") o.quality.fogDistance = tessera::RenderQuality::RADIAL;
+            else throw UsageError{"--fog-distance wants z or radial, not '" + v + "'"};
         } else if (a == "--repeat") {
             const std::string v = value(i, a);
             if (!parseInt(v, o.repeat) || o.repeat < 1)
@@ -136,6 +151,7 @@ int run(int argc, char** argv) {
 
     tessera::Image2D target(tessera::Image2D::RGBA, o.width, o.height);
     tessera::Graphics3D g3d(o.threads);
+    g3d.setQuality(o.quality);
     g3d.bindTarget(target);
     const int frames = std::max(o.repeat, 1);
     std::vector<double> times;

@@ -96,6 +96,9 @@ TEST_CASE("Cli: usage errors exit 2, --help exits 0", "[loaders][cli]") {
     CHECK(run(good).status == 2);                            // no -o
     CHECK(run(good + " -o " + out + " --size 0x5").status == 2);
     CHECK(run(good + " -o " + out + " --camera 7").status == 2);
+    CHECK(run(good + " -o " + out + " --fog-distance far").status == 2);
+    CHECK(run(good + " -o " + out + " --size 16x16 --per-pixel-lighting --fog-distance radial --per-vertex-fog")
+              .status == 0);
     CHECK(run("--help").status == 0);
     const Run bad = run(good + " -o " + out + " --frobnicate");
     CHECK(bad.err.rfind("tessera-render: unknown option '--frobnicate'\n", 0) == 0);
