@@ -16,8 +16,10 @@ target_compile_definitions(tessera_test_support PUBLIC
   TESSERA_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output")
 tessera_set_warnings(tessera_test_support)
 
-# The int64/double reference rasterizer (public rasterizer headers only).
-add_library(tessera_test_reference STATIC support/ReferenceRasterizer.cpp)
+# The references written from the definitions: the int64/double rasterizer and
+# the double-precision lighting equation (public rasterizer headers only).
+add_library(tessera_test_reference STATIC support/ReferenceRasterizer.cpp
+  support/LightingReference.cpp)
 target_include_directories(tessera_test_reference PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tessera_test_reference PUBLIC tessera::rasterizer)
 tessera_set_warnings(tessera_test_reference)

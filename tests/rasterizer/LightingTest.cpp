@@ -48,8 +48,8 @@ std::array<double, 4> reference(const Uniforms& u, int lightCount, bool localVie
         double spot = 1;
         if (L.spotCutoff != 180.0f) {
             const D3 sd = unit({L.spotDirection[0], L.spotDirection[1], L.spotDirection[2]});
-            const double cosA = std::max(-dot(vp, sd), 0.0);
-            spot = cosA >= std::cos(L.spotCutoff * M_PI / 180.0) ? std::pow(cosA, L.spotExponent) : 0.0;
+            const double cosA = -dot(vp, sd); // the cone test on the unclamped cosine
+            spot = cosA >= std::cos(L.spotCutoff * M_PI / 180.0) ? std::pow(std::max(cosA, 0.0), L.spotExponent) : 0.0;
         }
         const double ndl = std::max(dot(n, vp), 0.0);
         D3 h = localViewer ? unit({-V[0], -V[1], -V[2]}) : D3{0, 0, 1};
@@ -167,6 +167,30 @@ TEST_CASE("Lighting: spot light inside and outside its cone, plus a second light
         INFO("cutoff " << cutoff);
         renderAndCompare(s.cmd, reference(s.cmd.uniforms, 2, false, s.vertex0(), {0, 0, 1}, nullptr));
     }
+}
+
+TEST_CASE("Lighting: a 90° spot lights its half-space only; a point behind it stays dark", "[rasterizer][lighting]") {
+    // GL's cone test is (−VP · s) ≥ cos(cutoff); at 90° a point behind the light
+    // (cosine −1) is outside, whatever the exponent (0^0 must not light it).
+    // The light is 2 in front of the triangle; the vertices are 56° off the axis
+    // when it points at the triangle (lit), 124° when it points away (dark).
+    for (float exponent : {0.0f, 2.0f})
+        for (bool towards : {true, false}) {
+            Scene s(false);
+            LightParams& L = s.cmd.uniforms.lights[0];
+            L.position = {0, 0, -3.0f, 1};
+            L.diffuse = {1, 1, 1, 1};
+            L.spotDirection = {0, 0, towards ? -1.0f : 1.0f};
+            L.spotCutoff = 90.0f;
+            L.spotExponent = exponent;
+            s.cmd.state.lightCount = 1;
+            s.cmd.uniforms.material.ambient = {0, 0, 0, 1};
+            s.cmd.uniforms.lightModelAmbient = {0, 0, 0, 1};
+            INFO("exponent " << exponent << (towards ? ", pointing at the triangle" : ", pointing away"));
+            const auto expected = reference(s.cmd.uniforms, 1, false, s.vertex0(), {0, 0, 1}, nullptr);
+            CHECK((expected[0] > 0.1) == towards);
+            renderAndCompare(s.cmd, reference(s.cmd.uniforms, 1, false, s.vertex0(), {0, 0, 1}, nullptr));
+        }
 }
 
 TEST_CASE("Lighting: colour material, normal matrix and two-sided back faces", "[rasterizer][lighting]") {

@@ -26,6 +26,8 @@ struct LightParams {
     std::array<float, 3> spotDirection{0, 0, -1};
     float spotExponent = 0.0f;
     float spotCutoff = 180.0f; ///< degrees, [0, 90] or 180
+    /// att = 1/(k0 + k1·d + k2·d²); GL leaves a non-positive denominator undefined:
+    /// such a light (e.g. all three 0) contributes nothing, never Inf or NaN.
     float constantAttenuation = 1.0f, linearAttenuation = 0.0f, quadraticAttenuation = 0.0f;
 };
 

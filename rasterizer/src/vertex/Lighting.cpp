@@ -63,8 +63,10 @@ void shade(const LightingSetup& s, const float V[3], const float n[3], const flo
         float spot = 1.0f;
         if (L.spot) {
             const float minusVp[3] = {-vp[0], -vp[1], -vp[2]};
-            const float cosAngle = std::max(dot3(minusVp, L.spotDirection), 0.0f);
-            spot = cosAngle >= L.spotCosCutoff ? std::pow(cosAngle, L.spotExponent) : 0.0f;
+            // The cone test on the unclamped cosine (as Mesa does): a point behind
+            // a 90° spot is outside, not lit by 0^0 = 1.
+            const float cosAngle = dot3(minusVp, L.spotDirection);
+            spot = cosAngle >= L.spotCosCutoff ? std::pow(std::max(cosAngle, 0.0f), L.spotExponent) : 0.0f;
         }
         const float scale = att * spot;
         if (scale == 0.0f) continue;
@@ -119,7 +121,8 @@ void prepareLighting(const PipelineState& state, const Uniforms& u, LightingSetu
         copy4(L.diffuse, p.diffuse);
         copy4(L.specular, p.specular);
         L.spot = p.spotCutoff != 180.0f;
-        L.spotCosCutoff = std::cos(p.spotCutoff * 3.14159265358979323846f / 180.0f);
+        // cos 90° exactly 0 (the float formula gives −4e−8).
+        L.spotCosCutoff = p.spotCutoff == 90.0f ? 0.0f : std::cos(p.spotCutoff * 3.14159265358979323846f / 180.0f);
         L.spotExponent = p.spotExponent;
         L.k0 = p.constantAttenuation;
         L.k1 = p.linearAttenuation;
