@@ -30,6 +30,9 @@ if(TESSERA_BUILD_SAMPLES)
   add_subdirectory(samples)
   add_subdirectory(assets) # the generator of assets/scenes
 endif()
+if(TESSERA_BUILD_TOOLS)
+  add_subdirectory(tools) # developer tools: the documentation's figures
+endif()
 if(TESSERA_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

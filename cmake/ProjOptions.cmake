@@ -2,6 +2,7 @@
 option(TESSERA_BUILD_TESTS "Build the Catch2 tests (run with ctest)" ON)
 option(TESSERA_BUILD_SAMPLES "Build tessera-render and the sample programs" ON)
 option(TESSERA_BUILD_BENCHMARKS "Build benchmark programs" ON)
+option(TESSERA_BUILD_TOOLS "Build developer tools (tessera-plot-fog)" ON)
 option(TESSERA_WARNINGS_AS_ERRORS "Treat compiler warnings as errors (ON in CI)" OFF)
 option(TESSERA_ASAN "Build with AddressSanitizer" OFF)
 option(TESSERA_UBSAN "Build with UndefinedBehaviorSanitizer" OFF)

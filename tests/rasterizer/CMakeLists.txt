@@ -23,6 +23,7 @@ add_executable(rasterizer_tests
   ColorFormatTest.cpp
   DitherTest.cpp
   BlendTableTest.cpp
+  FogRangeTest.cpp
   LightingReferenceTest.cpp
 )
 target_link_libraries(rasterizer_tests PRIVATE tessera::rasterizer tessera_test_reference tessera_test_main)

@@ -126,10 +126,14 @@ inline void shadeQuad(const SetupTriangle& tri, const DrawState& ds, const Surfa
             b1 *= inv;
             b2 *= inv;
         }
+        // v0 + b1·(v1 − v0) + b2·(v2 − v0): the same value for b0 + b1 + b2 = 1,
+        // but exact for an attribute that is constant over the triangle (the float
+        // weights need not sum to exactly 1, and a constant fog distance exactly at
+        // a LINEAR start == end step must not flicker across pixels).
         const float* v0 = tri.varyings;
         const float* v1 = v0 + nv;
         const float* v2 = v1 + nv;
-        for (int k = 0; k < nv; ++k) var[p][k] = b0 * v0[k] + b1 * v1[k] + b2 * v2[k];
+        for (int k = 0; k < nv; ++k) var[p][k] = v0[k] + b1 * (v1[k] - v0[k]) + b2 * (v2[k] - v0[k]);
     }
 
     // --- Texture coordinates and λ per unit, from the quad's differences ---------
