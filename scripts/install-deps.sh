@@ -7,6 +7,7 @@ set -euo pipefail
 packages=(
   build-essential g++ cmake ninja-build pkg-config
   libtinygltf-dev nlohmann-json3-dev libglm-dev libopenimageio-dev catch2
+  libosmesa6-dev
 )
 
 missing=()

@@ -1,0 +1,36 @@
+# Mesa reference tests: OSMesa (Gallium llvmpipe, softpipe) renders the same
+# inputs as the rasterizer through legacy fixed-function GL; the tests compare.
+# The driver is chosen per process by GALLIUM_DRIVER, so the one executable is
+# registered once per driver.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMESA IMPORTED_TARGET osmesa)
+if(NOT OSMESA_FOUND)
+  message(FATAL_ERROR "TESSERA_MESA_REFERENCE needs OSMesa (pkg-config osmesa): install libosmesa6-dev "
+                      "(scripts/install-deps.sh does) or configure with -DTESSERA_MESA_REFERENCE=OFF")
+endif()
+
+# The backend: public rasterizer headers and OSMesa only.
+add_library(tessera_test_mesa STATIC MesaReference.cpp MesaReference.h TargetImage.h
+  DescribeState.cpp DescribeState.h)
+target_include_directories(tessera_test_mesa PUBLIC ${PROJECT_SOURCE_DIR}/tests)
+target_link_libraries(tessera_test_mesa PUBLIC tessera::rasterizer PRIVATE PkgConfig::OSMESA)
+tessera_set_warnings(tessera_test_mesa)
+
+add_executable(mesa_tests
+  MesaFixture.h
+  MesaRoundTripTest.cpp
+  FragmentOpsDifferentialTest.cpp
+)
+target_link_libraries(mesa_tests PRIVATE tessera_test_mesa tessera_test_support tessera_test_main)
+tessera_set_warnings(mesa_tests)
+
+foreach(driver llvmpipe softpipe)
+  add_test(NAME "mesa: fragment ops (${driver})" COMMAND mesa_tests)
+  # LP_NUM_THREADS=0: llvmpipe rasterizes on the calling thread (the targets are
+  # tiny; threads would only add start-up and hand-over time). llvmpipe's compiled
+  # shaders are cached in the build tree rather than in ~/.cache (a cold run
+  # compiles some 8000 state variants: about 40 s here, 5 s warm).
+  set_tests_properties("mesa: fragment ops (${driver})" PROPERTIES
+    ENVIRONMENT "GALLIUM_DRIVER=${driver};LP_NUM_THREADS=0;MESA_SHADER_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/shader-cache"
+    LABELS mesa)
+endforeach()

@@ -1,0 +1,68 @@
+// Mesa (OSMesa, Gallium llvmpipe or softpipe) as an independent reference for the
+// rasterizer: it takes the same inputs as rast::Rasterizer — a target in our
+// layouts (TargetImage) and a list of operations (viewport, clear, draw) — and
+// renders them through legacy fixed-function desktop GL into a framebuffer object
+// whose attachments have the target's exact formats, then reads the result back
+// into our layouts (our row 0 is the top row, GL's the bottom one).
+//
+// What maps onto GL here: matrices, culling and winding, shade model, polygon
+// offset, user clip planes, lighting, texture units (2D, the five environments),
+// fog, points and lines, scissor, alpha test, two-sided stencil, depth, blending,
+// logic op, colour mask; dithering is off. Not mappable, so refused with
+// std::invalid_argument: OES_point_size_array streams and indices out of range
+// (Tessera drops such primitives, GL's behaviour is undefined).
+//
+// One process has one OSMesa screen (the driver is picked by GALLIUM_DRIVER when
+// the first context is made), so tests keep one MesaReference for the process.
+#pragma once
+
+#include "mesa/TargetImage.h"
+
+#include <rasterizer/Rasterizer.h>
+
+#include <array>
+#include <memory>
+#include <span>
+#include <string>
+#include <variant>
+
+namespace tessera::test::mesa {
+
+/// One step of a frame, as the Rasterizer facade takes them.
+using Operation = std::variant<rast::Viewport, rast::ClearParams, rast::DrawCommand>;
+
+/// The storage Mesa chose for one of our formats.
+struct FormatCheck {
+    bool exact = false;      ///< Mesa stores exactly our bits, so the format can be compared
+    std::string description; ///< e.g. "RGBA8: Mesa stores R8 G8 B8 A8 (exact)"
+};
+
+class MesaReference {
+public:
+    /// Creates the OSMesa context (compatibility profile). On failure throws std::runtime_error.
+    MesaReference();
+    ~MesaReference();
+    MesaReference(const MesaReference&) = delete;
+    MesaReference& operator=(const MesaReference&) = delete;
+
+    /// GL_RENDERER, e.g. "llvmpipe (LLVM 15.0.6, 256 bits)".
+    const std::string& renderer() const noexcept;
+    /// The Gallium driver: the first word of the renderer ("llvmpipe", "softpipe").
+    std::string driver() const;
+
+    /// Whether Mesa renders the format with exactly our bit depths.
+    FormatCheck checkColorFormat(ColorFormat format);
+    FormatCheck checkDepthFormat(rast::DepthFormat format);
+
+    /// Uploads `target`, runs `operations` in order (the viewport starts as the
+    /// whole target) and reads the result back into `target`.
+    /// On a GL error, or an input GL cannot express, throws (std::runtime_error,
+    /// std::invalid_argument) with the reason.
+    void render(TargetImage& target, std::span<const Operation> operations);
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+} // namespace tessera::test::mesa
