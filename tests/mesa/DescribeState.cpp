@@ -1,0 +1,129 @@
+// State as text (see DescribeState.h).
+#include "mesa/DescribeState.h"
+
+#include <sstream>
+
+namespace tessera::test::mesa {
+
+const char* name(rast::CompareFunc f) noexcept {
+    static constexpr const char* N[] = {"NEVER", "LESS", "EQUAL", "LEQUAL", "GREATER", "NOTEQUAL", "GEQUAL", "ALWAYS"};
+    return N[static_cast<int>(f)];
+}
+
+const char* name(rast::StencilOp op) noexcept {
+    static constexpr const char* N[] = {"KEEP", "ZERO", "REPLACE", "INCR", "DECR", "INCR_WRAP", "DECR_WRAP", "INVERT"};
+    return N[static_cast<int>(op)];
+}
+
+const char* name(rast::BlendFactor f) noexcept {
+    static constexpr const char* N[] = {"ZERO",
+                                        "ONE",
+                                        "SRC_COLOR",
+                                        "ONE_MINUS_SRC_COLOR",
+                                        "DST_COLOR",
+                                        "ONE_MINUS_DST_COLOR",
+                                        "SRC_ALPHA",
+                                        "ONE_MINUS_SRC_ALPHA",
+                                        "DST_ALPHA",
+                                        "ONE_MINUS_DST_ALPHA",
+                                        "CONSTANT_COLOR",
+                                        "ONE_MINUS_CONSTANT_COLOR",
+                                        "CONSTANT_ALPHA",
+                                        "ONE_MINUS_CONSTANT_ALPHA",
+                                        "SRC_ALPHA_SATURATE"};
+    return N[static_cast<int>(f)];
+}
+
+const char* name(rast::BlendEquation e) noexcept {
+    static constexpr const char* N[] = {"ADD", "SUBTRACT", "REVERSE_SUBTRACT", "MIN", "MAX"};
+    return N[static_cast<int>(e)];
+}
+
+const char* name(rast::LogicOp op) noexcept {
+    static constexpr const char* N[] = {"CLEAR", "AND",   "AND_REVERSE", "COPY",          "AND_INVERTED", "NOOP",
+                                        "XOR",   "OR",    "NOR",         "EQUIV",         "INVERT",       "OR_REVERSE",
+                                        "COPY_INVERTED", "OR_INVERTED", "NAND", "SET"};
+    return N[static_cast<int>(op)];
+}
+
+namespace {
+
+void rgba(std::ostream& s, const std::array<float, 4>& c) {
+    s << '(' << c[0] << ", " << c[1] << ", " << c[2] << ", " << c[3] << ')';
+}
+
+void rect(std::ostream& s, const std::array<int, 4>& r) {
+    s << "x " << r[0] << ", y " << r[1] << ", " << r[2] << "×" << r[3];
+}
+
+void mask(std::ostream& s, const std::array<bool, 4>& m) {
+    s << (m[0] ? 'R' : '-') << (m[1] ? 'G' : '-') << (m[2] ? 'B' : '-') << (m[3] ? 'A' : '-');
+}
+
+} // namespace
+
+std::string describe(const rast::PipelineState& st, const rast::Uniforms& u, const std::string& indent) {
+    std::ostringstream s;
+    s.precision(9);
+    s << indent << "colour " ;
+    rgba(s, u.color);
+    s << ", shade " << (st.shadeModel == rast::ShadeModel::Flat ? "FLAT" : "SMOOTH") << ", front face "
+      << (st.frontFace == rast::FrontFace::CCW ? "CCW" : "CW") << ", cull "
+      << (st.cull == rast::CullMode::None ? "NONE" : st.cull == rast::CullMode::Back ? "BACK" : "FRONT") << '\n';
+    if (st.lighting) s << indent << "lighting on, " << st.lightCount << " lights\n";
+    if (st.fog != rast::FogMode::None) s << indent << "fog mode " << static_cast<int>(st.fog) << '\n';
+    if (st.scissorTest) {
+        s << indent << "scissor ";
+        rect(s, u.scissor);
+        s << '\n';
+    }
+    if (st.alphaFunc != rast::CompareFunc::Always)
+        s << indent << "alpha test " << name(st.alphaFunc) << " ref " << u.alphaRef << '\n';
+    if (st.stencil.enabled) {
+        const rast::StencilFaceState* faces[2] = {&st.stencil.front, &st.stencil.back};
+        for (int f = 0; f < 2; ++f) {
+            const auto& v = u.stencil[static_cast<std::size_t>(f)];
+            s << indent << "stencil " << (f == 0 ? "front" : "back ") << ' ' << name(faces[f]->func) << " ref " << v.ref
+              << " value mask 0x" << std::hex << int(v.valueMask) << " write mask 0x" << int(v.writeMask) << std::dec
+              << ", fail " << name(faces[f]->fail) << ", zfail " << name(faces[f]->depthFail) << ", zpass "
+              << name(faces[f]->depthPass) << '\n';
+        }
+    }
+    s << indent << "depth test " << (st.depthTest ? name(st.depthFunc) : "off") << ", write "
+      << (st.depthWrite ? "on" : "off") << '\n';
+    if (st.logicOpEnabled) {
+        s << indent << "logic op " << name(st.logicOp) << (st.blend.enabled ? " (blending set but ignored)" : "") << '\n';
+    } else if (st.blend.enabled) {
+        const rast::BlendState& b = st.blend;
+        s << indent << "blend colour " << name(b.colorEquation) << "(" << name(b.srcColor) << ", " << name(b.dstColor)
+          << "), alpha " << name(b.alphaEquation) << "(" << name(b.srcAlpha) << ", " << name(b.dstAlpha)
+          << "), constant ";
+        rgba(s, u.blendColor);
+        s << '\n';
+    }
+    s << indent << "colour mask ";
+    mask(s, st.colorWriteMask);
+    s << '\n';
+    return s.str();
+}
+
+std::string describe(const rast::ClearParams& c) {
+    std::ostringstream s;
+    s.precision(9);
+    s << "clear";
+    if (c.color) {
+        s << " colour ";
+        rgba(s, c.colorValue);
+        s << " mask ";
+        mask(s, c.colorWriteMask);
+    }
+    if (c.depth) s << " depth " << c.depthValue;
+    if (c.stencil) s << " stencil " << int(c.stencilValue);
+    if (c.scissorTest) {
+        s << " scissor ";
+        rect(s, c.scissor);
+    }
+    return s.str();
+}
+
+} // namespace tessera::test::mesa

@@ -1,0 +1,471 @@
+// Randomized differential test of the per-fragment operations (GLES 1.1 §4.1)
+// against Mesa: seeds 1..COMBINATIONS each make a 32×32 target with random
+// colour, depth and stencil contents and 2–4 overlapping rectangles (plus, at
+// times, clears), each with random alpha test, two-sided stencil, depth test and
+// write, blending or logic op, colour mask and scissor; both renderers draw them
+// and the results must agree.
+//
+// The comparison is step by step: both renderers start every operation from
+// Mesa's result of the one before, so each step is judged alone and a rounding
+// difference of one blend cannot grow through later ones (through DST_ALPHA, or a
+// logic op on the bits). When every step was exact, the whole frame rendered by
+// us in one go must also equal Mesa's final result (that covers our state
+// changes between draws inside a frame).
+//
+// So that the comparison is about the fragment operations and nothing else:
+//   * rectangles have integer corners (pixel centres are never on an edge, so
+//     coverage is identical) and one colour and one depth over their area;
+//   * colours lie on the format's grid (k / (2^bits − 1)), so conversion is exact;
+//   * fragment and cleared depths are 0 or k/64 > 1/2, stored depths (2k + 1)/128,
+//     0 or 1. GL lets the conversion to a unorm depth round or truncate ("rounding
+//     to nearest is preferred", GL 4.5 §2.3.5.2), and softpipe truncates: for a
+//     dyadic z > 1/2, z·(2^b − 1) = z·2^b − z lies less than 1/2 above an
+//     integer, so both give that integer. And a fragment and a stored value are
+//     either equal and exact (0, 1) or at least 1/128 apart, so no depth decision
+//     depends on the conversion either.
+// Agreement is: stencil and depth bit for bit; colour bit for bit (the logic op
+// and the write masks work on bits) except after a blended draw, then within
+// 1 LSB per channel — the GL spec fixes blending's arithmetic only up to the
+// conversion to fixed point (§2.1.2, §4.1.8), and llvmpipe blends 8-bit channels
+// in fixed point, we in float.
+#include "mesa/DescribeState.h"
+#include "mesa/MesaFixture.h"
+#include "support/DrawBuilders.h"
+#include "support/ImageCompare.h"
+
+#include <engine/Image2D.h>
+
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <deque>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <span>
+#include <sstream>
+#include <string>
+#include <vector>
+
+using namespace tessera;
+using namespace tessera::test::mesa;
+
+namespace {
+
+constexpr int W = 32, H = 32;
+constexpr int COMBINATIONS = 2400; // seeds 1..COMBINATIONS; TESSERA_MESA_COMBINATIONS=N overrides (quick runs)
+constexpr int MAX_REPORTED = 10;   // failures printed in full (with images); the rest are counted
+
+using Rng = std::mt19937;
+
+int uniform(Rng& rng, int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(rng); }
+bool chance(Rng& rng, double p) { return std::bernoulli_distribution(p)(rng); }
+template <class E> E pick(Rng& rng, int count) { return static_cast<E>(uniform(rng, 0, count - 1)); }
+
+/// A value on the grid of a `bits`-bit channel (8 bits for an absent channel).
+float gridValue(Rng& rng, int bits) {
+    const int maxv = (1 << (bits > 0 ? bits : 8)) - 1;
+    return static_cast<float>(uniform(rng, 0, maxv)) / static_cast<float>(maxv);
+}
+
+std::array<float, 4> gridColor(Rng& rng, ColorFormat f) {
+    const auto bits = channelBits(f);
+    return {gridValue(rng, bits[0]), gridValue(rng, bits[1]), gridValue(rng, bits[2]), gridValue(rng, bits[3])};
+}
+
+/// Fragment and cleared depths: 0 or k/64 > 1/2 (see the header).
+float fragmentDepth(Rng& rng) {
+    const int k = uniform(rng, 32, 64);
+    return k == 32 ? 0.0f : static_cast<float>(k) / 64.0f;
+}
+
+/// Stored and cleared depths: (2k + 1)/128, or now and then exactly 0 or 1.
+double storedDepth(Rng& rng) {
+    const int r = uniform(rng, 0, 69);
+    if (r == 68) return 0.0;
+    if (r == 69) return 1.0;
+    return (2.0 * (r % 64) + 1.0) / 128.0;
+}
+
+void randomContents(Rng& rng, TargetImage& t) {
+    for (auto& b : t.color) b = static_cast<std::uint8_t>(uniform(rng, 0, 255));
+    for (std::size_t i = 0; i < t.pixelCount(); ++i) {
+        const double z = storedDepth(rng);
+        const auto s = static_cast<std::uint32_t>(uniform(rng, 0, 255));
+        if (!t.depth16.empty()) t.depth16[i] = static_cast<std::uint16_t>(std::lround(z * 65535.0));
+        if (!t.depth24s8.empty()) t.depth24s8[i] = static_cast<std::uint32_t>(std::lround(z * 16777215.0)) << 8 | s;
+        if (!t.depth32f.empty()) t.depth32f[i] = static_cast<float>(z);
+        if (!t.stencil8.empty()) t.stencil8[i] = static_cast<std::uint8_t>(s);
+    }
+}
+
+std::array<int, 4> randomRect(Rng& rng) {
+    const int x = uniform(rng, -4, W - 1), y = uniform(rng, -4, H - 1);
+    return {x, y, uniform(rng, 0, W + 4 - x), uniform(rng, 0, H + 4 - y)};
+}
+
+int stencilRef(Rng& rng) {
+    // Now and then outside [0, 255]: both clamp it (§4.1.5).
+    const int r = uniform(rng, 0, 19);
+    return r == 0 ? -3 : r == 1 ? 300 : uniform(rng, 0, 255);
+}
+
+std::uint8_t stencilMask(Rng& rng) {
+    return chance(rng, 0.5) ? std::uint8_t{0xFF} : static_cast<std::uint8_t>(uniform(rng, 0, 255));
+}
+
+rast::StencilFaceState stencilFace(Rng& rng) {
+    rast::StencilFaceState f;
+    f.func = pick<rast::CompareFunc>(rng, 8);
+    f.fail = pick<rast::StencilOp>(rng, 8);
+    f.depthFail = pick<rast::StencilOp>(rng, 8);
+    f.depthPass = pick<rast::StencilOp>(rng, 8);
+    return f;
+}
+
+/// One combination: the initial target, the operations and the storage the
+/// draw commands point into.
+struct Combination {
+    std::uint32_t seed = 0;
+    TargetImage initial;
+    std::vector<Operation> operations;
+    std::deque<std::vector<float>> streams; // a deque keeps the pointers stable
+    bool blendFamily = false;               ///< blending draws, else logic-op draws
+};
+
+/// Colour LSBs a step may differ by: 1 after blending (see the header), else 0.
+int tolerance(const Operation& op) {
+    const auto* d = std::get_if<rast::DrawCommand>(&op);
+    return d && d->state.blend.enabled && !d->state.logicOpEnabled ? 1 : 0;
+}
+
+/// Window rectangle [x0, x1) × [y0, y1) (y down) as two triangles in clip space at
+/// window depth z; counter-clockwise in GL's y-up window space when `ccw`.
+std::vector<float> rectangle(int x0, int y0, int x1, int y1, float z, bool ccw) {
+    const float l = 2.0f * static_cast<float>(x0) / W - 1.0f, r = 2.0f * static_cast<float>(x1) / W - 1.0f;
+    const float t = 1.0f - 2.0f * static_cast<float>(y0) / H, b = 1.0f - 2.0f * static_cast<float>(y1) / H;
+    const float zn = 2.0f * z - 1.0f; // window z = (ndc + 1)/2 for the default depth range; exact for k/64
+    std::vector<float> p = {l, b, zn, 1, r, b, zn, 1, r, t, zn, 1, l, b, zn, 1, r, t, zn, 1, l, t, zn, 1};
+    if (!ccw) // swap the second and third vertex of both triangles
+        for (std::size_t tri = 0; tri < 2; ++tri)
+            for (std::size_t k = 0; k < 4; ++k) std::swap(p[tri * 12 + 4 + k], p[tri * 12 + 8 + k]);
+    return p;
+}
+
+rast::ClearParams randomClear(Rng& rng, ColorFormat f) {
+    rast::ClearParams c;
+    c.color = chance(rng, 0.7);
+    c.depth = chance(rng, 0.6);
+    c.stencil = chance(rng, 0.6);
+    c.colorValue = gridColor(rng, f);
+    c.depthValue = fragmentDepth(rng);
+    c.stencilValue = static_cast<std::uint8_t>(uniform(rng, 0, 255));
+    for (auto& m : c.colorWriteMask) m = chance(rng, 0.8);
+    c.scissorTest = chance(rng, 0.4);
+    if (c.scissorTest) c.scissor = randomRect(rng);
+    return c;
+}
+
+/// Differences of a Mesa driver from the spec that the inputs must avoid.
+struct MesaQuirks {
+    /// softpipe (Mesa 22.3) tests alpha against the unclamped reference, where
+    /// §4.1.4 clamps it to [0, 1] first (llvmpipe does). For it the reference is
+    /// clamped in the input, which by the spec changes nothing.
+    bool unclampedAlphaRef = false;
+};
+
+void addDraw(Rng& rng, Combination& c, const MesaQuirks& quirks) {
+    const ColorFormat f = c.initial.colorFormat;
+    const int x0 = uniform(rng, 0, W - 8), y0 = uniform(rng, 0, H - 8);
+    const int x1 = uniform(rng, x0 + 4, W), y1 = uniform(rng, y0 + 4, H);
+    const bool ccw = chance(rng, 0.5);
+    const std::vector<float>& pos = c.streams.emplace_back(rectangle(x0, y0, x1, y1, fragmentDepth(rng), ccw));
+
+    rast::DrawCommand cmd = tessera::test::makeDraw(pos);
+    rast::PipelineState& st = cmd.state;
+    rast::Uniforms& u = cmd.uniforms;
+    st.frontFace = chance(rng, 0.5) ? rast::FrontFace::CCW : rast::FrontFace::CW;
+    st.shadeModel = chance(rng, 0.5) ? rast::ShadeModel::Flat : rast::ShadeModel::Smooth;
+    const std::array<float, 4> color = gridColor(rng, f);
+    if (chance(rng, 0.5)) { // the same colour at every vertex, as a stream
+        std::vector<float>& colors = c.streams.emplace_back();
+        for (int v = 0; v < 6; ++v) colors.insert(colors.end(), color.begin(), color.end());
+        cmd.vertices.color = {colors.data(), 4, 0};
+    } else {
+        u.color = color;
+    }
+
+    if (chance(rng, 0.3)) {
+        st.scissorTest = true;
+        u.scissor = randomRect(rng);
+    }
+    if (chance(rng, 0.5)) {
+        st.alphaFunc = pick<rast::CompareFunc>(rng, 8);
+        const int r = uniform(rng, 0, 19); // now and then outside [0, 1]: both clamp
+        u.alphaRef = r == 0 ? -0.25f : r == 1 ? 1.5f : gridValue(rng, channelBits(f)[3]);
+        if (quirks.unclampedAlphaRef) u.alphaRef = std::clamp(u.alphaRef, 0.0f, 1.0f);
+    }
+    if (chance(rng, 0.6)) {
+        st.stencil.enabled = true;
+        st.stencil.front = stencilFace(rng);
+        st.stencil.back = stencilFace(rng);
+        for (auto& v : u.stencil) v = {stencilRef(rng), stencilMask(rng), stencilMask(rng)};
+    }
+    st.depthTest = chance(rng, 0.6);
+    st.depthFunc = pick<rast::CompareFunc>(rng, 8);
+    st.depthWrite = chance(rng, 0.6);
+
+    const bool logicOp = !c.blendFamily && chance(rng, 0.75);
+    // In the logic-op family, blending is set now and then under the logic op,
+    // which must ignore it.
+    if (c.blendFamily ? chance(rng, 0.75) : logicOp && chance(rng, 0.3)) {
+        st.blend.enabled = true;
+        // Every factor; SRC_ALPHA_SATURATE is a source factor only (GLES 1.1 §4.1.7).
+        st.blend.srcColor = pick<rast::BlendFactor>(rng, 15);
+        st.blend.dstColor = pick<rast::BlendFactor>(rng, 14);
+        st.blend.srcAlpha = pick<rast::BlendFactor>(rng, 15);
+        st.blend.dstAlpha = pick<rast::BlendFactor>(rng, 14);
+        st.blend.colorEquation = pick<rast::BlendEquation>(rng, 5);
+        st.blend.alphaEquation = pick<rast::BlendEquation>(rng, 5);
+        u.blendColor = gridColor(rng, f);
+    }
+    if (logicOp) {
+        st.logicOpEnabled = true;
+        st.logicOp = pick<rast::LogicOp>(rng, 16);
+    }
+    for (auto& m : st.colorWriteMask) m = chance(rng, 0.8);
+
+    c.operations.emplace_back(std::move(cmd));
+}
+
+Combination makeCombination(std::uint32_t seed, const MesaQuirks& quirks) {
+    Rng rng(seed);
+    Combination c;
+    c.seed = seed;
+    const ColorFormat cf = ALL_COLOR_FORMATS[static_cast<std::size_t>(uniform(rng, 0, int(ALL_COLOR_FORMATS.size()) - 1))];
+    const int d = uniform(rng, 0, 8); // D16, D24S8, D32F, D32FS8 twice as often as no depth plane
+    c.initial = d == 8 ? TargetImage(W, H, cf, std::nullopt)
+                       : TargetImage(W, H, cf, ALL_DEPTH_FORMATS[static_cast<std::size_t>(d / 2)]);
+    randomContents(rng, c.initial);
+    c.blendFamily = chance(rng, 0.5);
+    if (chance(rng, 0.3)) c.operations.emplace_back(randomClear(rng, cf));
+    const int draws = uniform(rng, 2, 4);
+    for (int i = 0; i < draws; ++i) {
+        addDraw(rng, c, quirks);
+        if (chance(rng, 0.08)) c.operations.emplace_back(randomClear(rng, cf));
+    }
+    return c;
+}
+
+void renderOurs(rast::Rasterizer& r, TargetImage& t, std::span<const Operation> ops) {
+    rast::Viewport v;
+    v.width = t.width;
+    v.height = t.height;
+    r.beginFrame(t.surfaces(), v);
+    for (const Operation& op : ops) {
+        if (const auto* vp = std::get_if<rast::Viewport>(&op))
+            r.setViewport(*vp);
+        else if (const auto* c = std::get_if<rast::ClearParams>(&op))
+            r.clear(*c);
+        else
+            r.draw(std::get<rast::DrawCommand>(op));
+    }
+    r.finish();
+}
+
+/// Comparison of one combination.
+struct Outcome {
+    int maxColorDiff = 0;     ///< largest |ours − Mesa| of any channel, in the format's LSBs
+    int colorOverTolerance = 0, depthMismatches = 0, stencilMismatches = 0;
+    std::string firstMismatches; ///< a few pixels, for the message
+    bool passed() const { return colorOverTolerance == 0 && depthMismatches == 0 && stencilMismatches == 0; }
+};
+
+/// Ours and Mesa's result of one step from `before`, colour within `tol` LSBs.
+Outcome compare(const TargetImage& before, const TargetImage& ours, const TargetImage& mesa, int tol) {
+    Outcome o;
+    std::ostringstream s;
+    int listed = 0;
+    const auto bits = channelBits(ours.colorFormat);
+    for (int y = 0; y < H; ++y)
+        for (int x = 0; x < W; ++x) {
+            const auto a = ours.channels(x, y), b = mesa.channels(x, y);
+            int diff = 0;
+            for (std::size_t k = 0; k < 4; ++k)
+                if (bits[k] > 0) diff = std::max(diff, std::abs(int(a[k]) - int(b[k])));
+            o.maxColorDiff = std::max(o.maxColorDiff, diff);
+            const bool colorBad = diff > tol;
+            const bool depthBad = ours.depthFormat && ours.depthBits(x, y) != mesa.depthBits(x, y);
+            const bool stencilBad = ours.stencilAt(x, y) != mesa.stencilAt(x, y);
+            o.colorOverTolerance += colorBad;
+            o.depthMismatches += depthBad;
+            o.stencilMismatches += stencilBad;
+            if ((colorBad || depthBad || stencilBad) && listed++ < 6) {
+                const auto i = before.channels(x, y);
+                s << "    pixel (" << x << ", " << y << "): colour ours (" << a[0] << ", " << a[1] << ", " << a[2]
+                  << ", " << a[3] << ") Mesa (" << b[0] << ", " << b[1] << ", " << b[2] << ", " << b[3] << ") before ("
+                  << i[0] << ", " << i[1] << ", " << i[2] << ", " << i[3] << ")";
+                if (ours.depthFormat)
+                    s << "; depth ours " << ours.depthValue(x, y) << " Mesa " << mesa.depthValue(x, y) << " before "
+                      << before.depthValue(x, y) << " (stored 0x" << std::hex << ours.depthBits(x, y) << ", 0x"
+                      << mesa.depthBits(x, y) << ", 0x" << before.depthBits(x, y) << std::dec << ')';
+                if (ours.hasStencil())
+                    s << "; stencil ours " << int(ours.stencilAt(x, y)) << " Mesa " << int(mesa.stencilAt(x, y))
+                      << " before " << int(before.stencilAt(x, y));
+                s << '\n';
+            }
+        }
+    o.firstMismatches = s.str();
+    return o;
+}
+
+/// The combination, with a marker on operation `failedStep` (−1: none).
+std::string describeCombination(const Combination& c, int failedStep) {
+    std::ostringstream s;
+    s << "seed " << c.seed << ": " << W << "×" << H << ' ' << name(c.initial.colorFormat) << " + "
+      << (c.initial.depthFormat ? name(*c.initial.depthFormat) : "no depth") << '\n';
+    int i = 0;
+    for (const Operation& op : c.operations) {
+        s << (i == failedStep ? "→ [" : "  [") << i << "] ";
+        ++i;
+        if (const auto* cl = std::get_if<rast::ClearParams>(&op)) {
+            s << describe(*cl) << '\n';
+        } else if (const auto* d = std::get_if<rast::DrawCommand>(&op)) {
+            const float* p = d->vertices.position.data;
+            // Corners back in window pixels (y down) for the reader.
+            float l = p[0], r = p[0], b = p[1], t = p[1];
+            for (int v = 1; v < 6; ++v) {
+                l = std::min(l, p[v * 4]);
+                r = std::max(r, p[v * 4]);
+                b = std::min(b, p[v * 4 + 1]);
+                t = std::max(t, p[v * 4 + 1]);
+            }
+            const auto wx = [](float v) { return std::lround((v + 1.0f) * 0.5f * W); };
+            const auto wy = [](float v) { return std::lround((1.0f - v) * 0.5f * H); };
+            const bool ccw = (p[4] - p[0]) * (p[9] - p[1]) - (p[5] - p[1]) * (p[8] - p[0]) > 0;
+            s << "draw x [" << wx(l) << ", " << wx(r) << "), y [" << wy(t) << ", " << wy(b) << "), window z "
+              << (p[2] + 1.0f) * 0.5f << ", " << (ccw ? "CCW" : "CW") << " in window space"
+              << (d->vertices.color.data ? ", colour stream" : "") << '\n';
+            rast::Uniforms u = d->uniforms;
+            if (d->vertices.color.data) std::copy_n(d->vertices.color.data, 4, u.color.begin());
+            s << describe(d->state, u, "      ");
+        }
+    }
+    return s.str();
+}
+
+void writeImages(const Combination& c, const std::string& driver, const TargetImage& before, const TargetImage& ours,
+                 const TargetImage& mesa) {
+    const auto save = [&](const TargetImage& t, const std::string& what) {
+        std::vector<std::uint8_t> rgba, stencil;
+        for (int y = 0; y < H; ++y)
+            for (int x = 0; x < W; ++x) {
+                const auto p = t.rgba8(x, y);
+                rgba.insert(rgba.end(), p.begin(), p.end());
+                stencil.push_back(t.stencilAt(x, y));
+            }
+        const std::string base = "mesa-" + driver + "-seed" + std::to_string(c.seed) + "-" + what;
+        tessera::test::writeTestOutput(Image2D(Image2D::RGBA, W, H, std::move(rgba)), base + ".png");
+        if (t.hasStencil())
+            tessera::test::writeTestOutput(Image2D(Image2D::LUMINANCE, W, H, std::move(stencil)),
+                                           base + "-stencil.png");
+    };
+    save(before, "before");
+    save(ours, "ours");
+    save(mesa, "mesa");
+}
+
+} // namespace
+
+TEST_CASE("Mesa: random fragment operations agree with Mesa", "[mesa][fragment]") {
+    MesaReference& mesa = sharedMesa();
+    const std::string driver = mesa.driver();
+    std::ostringstream formats;
+    std::vector<bool> native(ALL_COLOR_FORMATS.size());
+    for (std::size_t i = 0; i < ALL_COLOR_FORMATS.size(); ++i) {
+        const FormatCheck check = mesa.checkColorFormat(ALL_COLOR_FORMATS[i]);
+        native[i] = check.exact;
+        formats << (i ? "; " : "") << check.description;
+        if (!check.exact) WARN("mesa[" << driver << "] skips " << check.description);
+    }
+
+    MesaQuirks quirks;
+    quirks.unclampedAlphaRef = driver == "softpipe";
+
+    rast::Rasterizer ours(rast::RasterizerOptions{0});
+    int run = 0, exact = 0, withinOne = 0, skipped = 0, failed = 0, maxDiff = 0;
+    const auto start = std::chrono::steady_clock::now();
+    const char* override = std::getenv("TESSERA_MESA_COMBINATIONS");
+    const auto count = static_cast<std::uint32_t>(override ? std::atoi(override) : COMBINATIONS);
+    for (std::uint32_t seed = 1; seed <= count; ++seed) {
+        const Combination c = makeCombination(seed, quirks);
+        const auto fi = static_cast<std::size_t>(
+            std::find(ALL_COLOR_FORMATS.begin(), ALL_COLOR_FORMATS.end(), c.initial.colorFormat) -
+            ALL_COLOR_FORMATS.begin());
+        if (!native[fi]) {
+            ++skipped;
+            continue;
+        }
+        // Step by step from Mesa's results (see the header).
+        TargetImage theirs = c.initial;
+        Outcome worst;
+        int failedStep = -1;
+        TargetImage before, mine;
+        for (std::size_t i = 0; i < c.operations.size() && failedStep < 0; ++i) {
+            before = theirs;
+            mine = theirs;
+            const std::span<const Operation> step(&c.operations[i], 1);
+            renderOurs(ours, mine, step);
+            mesa.render(theirs, step);
+            Outcome o = compare(before, mine, theirs, tolerance(c.operations[i]));
+            worst.maxColorDiff = std::max(worst.maxColorDiff, o.maxColorDiff);
+            if (!o.passed()) {
+                failedStep = static_cast<int>(i);
+                worst = o;
+            }
+        }
+        // All steps exact: our whole frame in one go must give Mesa's final result.
+        bool wholeFrameDiffers = false;
+        if (failedStep < 0 && worst.maxColorDiff == 0) {
+            before = c.initial;
+            mine = c.initial;
+            renderOurs(ours, mine, c.operations);
+            worst = compare(before, mine, theirs, 0);
+            wholeFrameDiffers = !worst.passed();
+        }
+        ++run;
+        maxDiff = std::max(maxDiff, worst.maxColorDiff);
+        const bool passed = failedStep < 0 && !wholeFrameDiffers;
+        if (passed && worst.maxColorDiff == 0) ++exact;
+        else if (passed) ++withinOne;
+        if (!passed && ++failed <= MAX_REPORTED) {
+            writeImages(c, driver, before, mine, theirs);
+            FAIL_CHECK("mesa[" << driver << "] disagrees "
+                               << (wholeFrameDiffers ? "on the whole frame (every step alone agreed)"
+                                                     : "at step " + std::to_string(failedStep))
+                               << ": " << worst.colorOverTolerance << " colour, " << worst.depthMismatches
+                               << " depth, " << worst.stencilMismatches << " stencil pixels; images mesa-"
+                               << driver << "-seed" << c.seed << "-*.png in " TESSERA_TEST_OUTPUT_DIR "\n"
+                               << describeCombination(c, failedStep) << worst.firstMismatches);
+        }
+    }
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+    std::ostringstream summary;
+    summary << "mesa[" << driver << "]: " << run << " combinations, " << exact << " exact, " << withinOne
+            << " within 1 LSB";
+    summary << ", max diff " << maxDiff;
+    if (failed) summary << ", " << failed << " FAILED";
+    if (skipped) summary << ", " << skipped << " skipped (format not native)";
+    std::ostringstream details;
+    details << summary.str() << "\nrenderer: " << mesa.renderer() << "\ncolour formats: " << formats.str()
+            << "\ntime: " << seconds << " s\n";
+    std::filesystem::create_directories(TESSERA_TEST_OUTPUT_DIR);
+    std::ofstream(std::string(TESSERA_TEST_OUTPUT_DIR) + "/mesa-fragment-ops-" + driver + ".txt") << details.str();
+    WARN(details.str()); // the summary line, always shown
+    CHECK(failed == 0);
+    CHECK(run > 0);
+}
