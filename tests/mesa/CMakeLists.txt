@@ -26,11 +26,14 @@ tessera_set_warnings(mesa_tests)
 
 foreach(driver llvmpipe softpipe)
   add_test(NAME "mesa: fragment ops (${driver})" COMMAND mesa_tests)
-  # LP_NUM_THREADS=0: llvmpipe rasterizes on the calling thread (the targets are
-  # tiny; threads would only add start-up and hand-over time). llvmpipe's compiled
-  # shaders are cached in the build tree rather than in ~/.cache (a cold run
-  # compiles some 8000 state variants: about 40 s here, 5 s warm).
+  # llvmpipe compiles code for every new fragment state, some 7000 here, which
+  # is most of the test's time; settings that cut it without changing results:
+  #   LP_NUM_THREADS=0           rasterize on the calling thread (32×32 targets)
+  #   GALLIVM_PERF=nopt          no LLVM optimisation passes (same IR, same results)
+  #   LP_NATIVE_VECTOR_WIDTH=128 4-wide code, quicker to compile (same per-lane arithmetic)
+  #   MESA_SHADER_CACHE_DIR      the compiled-shader cache in the build tree, not ~/.cache
+  # Cold, about 50 s for llvmpipe on two cores; warm, a few seconds.
   set_tests_properties("mesa: fragment ops (${driver})" PROPERTIES
-    ENVIRONMENT "GALLIUM_DRIVER=${driver};LP_NUM_THREADS=0;MESA_SHADER_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/shader-cache"
+    ENVIRONMENT "GALLIUM_DRIVER=${driver};LP_NUM_THREADS=0;GALLIVM_PERF=nopt;LP_NATIVE_VECTOR_WIDTH=128;MESA_SHADER_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/shader-cache"
     LABELS mesa)
 endforeach()

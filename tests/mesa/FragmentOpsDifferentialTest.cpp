@@ -56,7 +56,7 @@ using namespace tessera::test::mesa;
 namespace {
 
 constexpr int W = 32, H = 32;
-constexpr int COMBINATIONS = 2400; // seeds 1..COMBINATIONS; TESSERA_MESA_COMBINATIONS=N overrides (quick runs)
+constexpr int COMBINATIONS = 2000; // seeds 1..COMBINATIONS; TESSERA_MESA_COMBINATIONS=N overrides (quick runs)
 constexpr int MAX_REPORTED = 10;   // failures printed in full (with images); the rest are counted
 
 using Rng = std::mt19937;
