@@ -36,4 +36,9 @@ foreach(driver llvmpipe softpipe)
   set_tests_properties("mesa: fragment ops (${driver})" PROPERTIES
     ENVIRONMENT "GALLIUM_DRIVER=${driver};LP_NUM_THREADS=0;GALLIVM_PERF=nopt;LP_NATIVE_VECTOR_WIDTH=128;MESA_SHADER_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/shader-cache"
     LABELS mesa)
+  if(TESSERA_ASAN)
+    # Mesa's own leaks (lsan-mesa.supp says which) must not fail the test.
+    set_property(TEST "mesa: fragment ops (${driver})" APPEND PROPERTY
+      ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan-mesa.supp:print_suppressions=0")
+  endif()
 endforeach()
