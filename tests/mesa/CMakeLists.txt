@@ -26,13 +26,15 @@ tessera_set_warnings(mesa_tests)
 
 foreach(driver llvmpipe softpipe)
   add_test(NAME "mesa: fragment ops (${driver})" COMMAND mesa_tests)
-  # llvmpipe compiles code for every new fragment state, some 7000 here, which
-  # is most of the test's time; settings that cut it without changing results:
+  # llvmpipe compiles code for every new fragment state and target format, some
+  # 5000 here, which is most of the test's time (the 16-bit formats' code takes
+  # twice as long as the 8-bit ones'); settings that cut it without changing results:
   #   LP_NUM_THREADS=0           rasterize on the calling thread (32×32 targets)
   #   GALLIVM_PERF=nopt          no LLVM optimisation passes (same IR, same results)
   #   LP_NATIVE_VECTOR_WIDTH=128 4-wide code, quicker to compile (same per-lane arithmetic)
   #   MESA_SHADER_CACHE_DIR      the compiled-shader cache in the build tree, not ~/.cache
-  # Cold, about 50 s for llvmpipe on two cores; warm, a few seconds.
+  # Cold, about 70 s of CPU for llvmpipe (one core; wall time more on a loaded
+  # machine); warm, a few seconds.
   set_tests_properties("mesa: fragment ops (${driver})" PROPERTIES
     ENVIRONMENT "GALLIUM_DRIVER=${driver};LP_NUM_THREADS=0;GALLIVM_PERF=nopt;LP_NATIVE_VECTOR_WIDTH=128;MESA_SHADER_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/shader-cache"
     LABELS mesa)

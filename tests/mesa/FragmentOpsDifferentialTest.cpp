@@ -1,9 +1,12 @@
 // Randomized differential test of the per-fragment operations (GLES 1.1 §4.1)
-// against Mesa: seeds 1..COMBINATIONS each make a 32×32 target with random
-// colour, depth and stencil contents and 2–4 overlapping rectangles (plus, at
-// times, clears), each with random alpha test, two-sided stencil, depth test and
+// against Mesa: COMBINATIONS seeds from 1 each make a 32×32 target in a random
+// colour format (all seven of Surface.h) and depth format, with random colour,
+// depth and stencil contents and 2–3 overlapping rectangles (plus, at times,
+// clears), each with random alpha test, two-sided stencil, depth test and
 // write, blending or logic op, colour mask and scissor; both renderers draw them
-// and the results must agree.
+// and the results must agree. A seed is the same test on every driver; one whose
+// format the driver does not store with exactly our bits is skipped (counted,
+// and warned about) and the next seed taken.
 //
 // The comparison is step by step: both renderers start every operation from
 // Mesa's result of the one before, so each step is judged alone and a rounding
@@ -15,7 +18,10 @@
 // So that the comparison is about the fragment operations and nothing else:
 //   * rectangles have integer corners (pixel centres are never on an edge, so
 //     coverage is identical) and one colour and one depth over their area;
-//   * colours lie on the format's grid (k / (2^bits − 1)), so conversion is exact;
+//   * colours lie on the format's grid (k / (2^bits − 1); 8 bits for a channel
+//     the format lacks), so conversion is exact. Off the grid, GL lets the
+//     conversion to fewer than 8 bits give either of the two nearest values,
+//     and llvmpipe and we choose differently;
 //   * fragment and cleared depths are 0 or k/64 > 1/2, stored depths (2k + 1)/128,
 //     0 or 1. GL lets the conversion to a unorm depth round or truncate ("rounding
 //     to nearest is preferred", GL 4.5 §2.3.5.2), and softpipe truncates: for a
@@ -25,9 +31,13 @@
 //     depends on the conversion either.
 // Agreement is: stencil and depth bit for bit; colour bit for bit (the logic op
 // and the write masks work on bits) except after a blended draw, then within
-// 1 LSB per channel — the GL spec fixes blending's arithmetic only up to the
-// conversion to fixed point (§2.1.2, §4.1.8), and llvmpipe blends 8-bit channels
-// in fixed point, we in float.
+// 1 LSB of the format per channel — the GL spec fixes blending's arithmetic only
+// up to the conversion to fixed point (§2.1.2, §4.1.8): llvmpipe blends in 8-bit
+// fixed point (5- and 6-bit channels are widened to 8 bits, blended, and the low
+// bits dropped), softpipe and we in float.
+//
+// Known driver deviations from the spec are avoided by inputs that by the spec
+// give the same result (MesaQuirks).
 #include "mesa/DescribeState.h"
 #include "mesa/MesaFixture.h"
 #include "support/DrawBuilders.h"
@@ -169,16 +179,33 @@ rast::ClearParams randomClear(Rng& rng, ColorFormat f) {
     return c;
 }
 
-/// Differences of a Mesa driver from the spec that the inputs must avoid.
+/// Differences of a Mesa driver from the spec that the inputs must avoid; each
+/// is worked around by an input that by the spec gives the same result.
 struct MesaQuirks {
-    /// softpipe (Mesa 22.3) tests alpha against the unclamped reference, where
-    /// §4.1.4 clamps it to [0, 1] first (llvmpipe does). For it the reference is
-    /// clamped in the input, which by the spec changes nothing.
+    /// The alpha test against the unclamped reference, where §4.1.4 clamps it to
+    /// [0, 1] first: softpipe (Mesa 22.3) always; llvmpipe for every colour
+    /// format but the 8-bit RGBA/RGBX ones (lp_build_alpha_test clamps and
+    /// converts only for util_format_is_rgba8_variant). The reference is clamped
+    /// in the input.
     bool unclampedAlphaRef = false;
+    /// llvmpipe blends an alpha-only target (A8) with the RGB blend equation (and
+    /// the alpha factors): lp_build_blend_aos passes state->rgb_func for its one
+    /// channel. The colour equation is set to the alpha one in the input, which
+    /// changes nothing by the spec, as A8 stores no colour.
+    bool alphaOnlyBlendsWithColorEquation = false;
 };
 
-void addDraw(Rng& rng, Combination& c, const MesaQuirks& quirks) {
+MesaQuirks quirksOf(const std::string& driver, ColorFormat f) {
+    MesaQuirks q;
+    const bool rgba8Variant = f == ColorFormat::RGBA8 || f == ColorFormat::RGB8;
+    q.unclampedAlphaRef = driver == "softpipe" || (driver == "llvmpipe" && !rgba8Variant);
+    q.alphaOnlyBlendsWithColorEquation = driver == "llvmpipe" && f == ColorFormat::A8;
+    return q;
+}
+
+void addDraw(Rng& rng, Combination& c, const std::string& driver) {
     const ColorFormat f = c.initial.colorFormat;
+    const MesaQuirks quirks = quirksOf(driver, f);
     const int x0 = uniform(rng, 0, W - 8), y0 = uniform(rng, 0, H - 8);
     const int x1 = uniform(rng, x0 + 4, W), y1 = uniform(rng, y0 + 4, H);
     const bool ccw = chance(rng, 0.5);
@@ -231,6 +258,7 @@ void addDraw(Rng& rng, Combination& c, const MesaQuirks& quirks) {
         st.blend.colorEquation = pick<rast::BlendEquation>(rng, 5);
         st.blend.alphaEquation = pick<rast::BlendEquation>(rng, 5);
         u.blendColor = gridColor(rng, f);
+        if (quirks.alphaOnlyBlendsWithColorEquation) st.blend.colorEquation = st.blend.alphaEquation;
     }
     if (logicOp) {
         st.logicOpEnabled = true;
@@ -241,7 +269,9 @@ void addDraw(Rng& rng, Combination& c, const MesaQuirks& quirks) {
     c.operations.emplace_back(std::move(cmd));
 }
 
-Combination makeCombination(std::uint32_t seed, const MesaQuirks& quirks) {
+/// The combination of `seed`; the driver only decides the quirk workarounds,
+/// which consume no random numbers, so a seed is the same test on every driver.
+Combination makeCombination(std::uint32_t seed, const std::string& driver) {
     Rng rng(seed);
     Combination c;
     c.seed = seed;
@@ -252,9 +282,9 @@ Combination makeCombination(std::uint32_t seed, const MesaQuirks& quirks) {
     randomContents(rng, c.initial);
     c.blendFamily = chance(rng, 0.5);
     if (chance(rng, 0.3)) c.operations.emplace_back(randomClear(rng, cf));
-    const int draws = uniform(rng, 2, 4);
+    const int draws = uniform(rng, 2, 3); // each draw is a new llvmpipe shader: most of the run time
     for (int i = 0; i < draws; ++i) {
-        addDraw(rng, c, quirks);
+        addDraw(rng, c, driver);
         if (chance(rng, 0.08)) c.operations.emplace_back(randomClear(rng, cf));
     }
     return c;
@@ -378,6 +408,21 @@ void writeImages(const Combination& c, const std::string& driver, const TargetIm
     save(mesa, "mesa");
 }
 
+/// Counts of one colour format, or of all.
+struct Tally {
+    int run = 0, exact = 0, withinOne = 0, failed = 0, skipped = 0, maxDiff = 0;
+    double seconds = 0; ///< both renderers, comparisons included (llvmpipe: mostly compiling its code)
+
+    std::string line(const std::string& what) const {
+        std::ostringstream s;
+        s << what << ": " << run << " combinations, " << exact << " exact, " << withinOne << " within 1 LSB, max diff "
+          << maxDiff;
+        if (failed) s << ", " << failed << " FAILED";
+        if (skipped) s << ", " << skipped << " skipped (format not native)";
+        return s.str();
+    }
+};
+
 } // namespace
 
 TEST_CASE("Mesa: random fragment operations agree with Mesa", "[mesa][fragment]") {
@@ -392,23 +437,26 @@ TEST_CASE("Mesa: random fragment operations agree with Mesa", "[mesa][fragment]"
         if (!check.exact) WARN("mesa[" << driver << "] skips " << check.description);
     }
 
-    MesaQuirks quirks;
-    quirks.unclampedAlphaRef = driver == "softpipe";
-
     rast::Rasterizer ours(rast::RasterizerOptions{0});
-    int run = 0, exact = 0, withinOne = 0, skipped = 0, failed = 0, maxDiff = 0;
+    Tally all;
+    std::array<Tally, ALL_COLOR_FORMATS.size()> perFormat{};
     const auto start = std::chrono::steady_clock::now();
     const char* override = std::getenv("TESSERA_MESA_COMBINATIONS");
-    const auto count = static_cast<std::uint32_t>(override ? std::atoi(override) : COMBINATIONS);
-    for (std::uint32_t seed = 1; seed <= count; ++seed) {
-        const Combination c = makeCombination(seed, quirks);
+    const int count = override ? std::atoi(override) : COMBINATIONS;
+    // Seeds from 1 until `count` combinations ran: a seed whose format Mesa does
+    // not store exactly is skipped (and counted), the next one taken.
+    for (std::uint32_t seed = 1; all.run < count && seed <= static_cast<std::uint32_t>(count) * 20u; ++seed) {
+        const Combination c = makeCombination(seed, driver);
         const auto fi = static_cast<std::size_t>(
             std::find(ALL_COLOR_FORMATS.begin(), ALL_COLOR_FORMATS.end(), c.initial.colorFormat) -
             ALL_COLOR_FORMATS.begin());
+        Tally& tally = perFormat[fi];
         if (!native[fi]) {
-            ++skipped;
+            ++tally.skipped;
+            ++all.skipped;
             continue;
         }
+        const auto combinationStart = std::chrono::steady_clock::now();
         // Step by step from Mesa's results (see the header).
         TargetImage theirs = c.initial;
         Outcome worst;
@@ -436,12 +484,16 @@ TEST_CASE("Mesa: random fragment operations agree with Mesa", "[mesa][fragment]"
             worst = compare(before, mine, theirs, 0);
             wholeFrameDiffers = !worst.passed();
         }
-        ++run;
-        maxDiff = std::max(maxDiff, worst.maxColorDiff);
         const bool passed = failedStep < 0 && !wholeFrameDiffers;
-        if (passed && worst.maxColorDiff == 0) ++exact;
-        else if (passed) ++withinOne;
-        if (!passed && ++failed <= MAX_REPORTED) {
+        tally.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - combinationStart).count();
+        for (Tally* t : {&all, &tally}) {
+            ++t->run;
+            t->maxDiff = std::max(t->maxDiff, worst.maxColorDiff);
+            if (passed && worst.maxColorDiff == 0) ++t->exact;
+            else if (passed) ++t->withinOne;
+            else ++t->failed;
+        }
+        if (!passed && all.failed <= MAX_REPORTED) {
             writeImages(c, driver, before, mine, theirs);
             FAIL_CHECK("mesa[" << driver << "] disagrees "
                                << (wholeFrameDiffers ? "on the whole frame (every step alone agreed)"
@@ -454,18 +506,20 @@ TEST_CASE("Mesa: random fragment operations agree with Mesa", "[mesa][fragment]"
     }
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
-    std::ostringstream summary;
-    summary << "mesa[" << driver << "]: " << run << " combinations, " << exact << " exact, " << withinOne
-            << " within 1 LSB";
-    summary << ", max diff " << maxDiff;
-    if (failed) summary << ", " << failed << " FAILED";
-    if (skipped) summary << ", " << skipped << " skipped (format not native)";
+    // The summary line, then one line per colour format (1 LSB is the format's).
     std::ostringstream details;
-    details << summary.str() << "\nrenderer: " << mesa.renderer() << "\ncolour formats: " << formats.str()
-            << "\ntime: " << seconds << " s\n";
+    details << all.line("mesa[" + driver + "]") << '\n';
+    for (std::size_t i = 0; i < ALL_COLOR_FORMATS.size(); ++i)
+        details << perFormat[i].line("mesa[" + driver + "] " + name(ALL_COLOR_FORMATS[i])) << '\n';
+    details << "renderer: " << mesa.renderer() << "\ncolour formats: " << formats.str() << "\ntime: " << seconds
+            << " s (";
+    for (std::size_t i = 0; i < ALL_COLOR_FORMATS.size(); ++i)
+        details << (i ? ", " : "") << name(ALL_COLOR_FORMATS[i]) << ' ' << std::lround(perFormat[i].seconds * 10) / 10.0
+                << " s";
+    details << ")\n";
     std::filesystem::create_directories(TESSERA_TEST_OUTPUT_DIR);
     std::ofstream(std::string(TESSERA_TEST_OUTPUT_DIR) + "/mesa-fragment-ops-" + driver + ".txt") << details.str();
-    WARN(details.str()); // the summary line, always shown
-    CHECK(failed == 0);
-    CHECK(run > 0);
+    WARN(details.str()); // the summary, always shown
+    CHECK(all.failed == 0);
+    CHECK(all.run == count);
 }

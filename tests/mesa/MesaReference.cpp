@@ -131,9 +131,18 @@ struct PlaneFormat {
     int bytesPerPixel;
 };
 
+// The packed 16-bit types are native-endian words with R in the top bits, as
+// ours are; RGB8's 3-byte rows need (UN)PACK_ALIGNMENT 1, which upload and
+// read-back set.
 PlaneFormat colorPlane(ColorFormat f) {
     switch (f) {
     case ColorFormat::RGBA8: return {GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE, GL_COLOR_ATTACHMENT0, 4};
+    case ColorFormat::RGB8: return {GL_RGB8, GL_RGB, GL_UNSIGNED_BYTE, GL_COLOR_ATTACHMENT0, 3};
+    case ColorFormat::RGB565: return {GL_RGB565, GL_RGB, GL_UNSIGNED_SHORT_5_6_5, GL_COLOR_ATTACHMENT0, 2};
+    case ColorFormat::RGBA4444: return {GL_RGBA4, GL_RGBA, GL_UNSIGNED_SHORT_4_4_4_4, GL_COLOR_ATTACHMENT0, 2};
+    case ColorFormat::RGBA5551: return {GL_RGB5_A1, GL_RGBA, GL_UNSIGNED_SHORT_5_5_5_1, GL_COLOR_ATTACHMENT0, 2};
+    case ColorFormat::L8: return {GL_LUMINANCE8, GL_LUMINANCE, GL_UNSIGNED_BYTE, GL_COLOR_ATTACHMENT0, 1};
+    case ColorFormat::A8: return {GL_ALPHA8, GL_ALPHA, GL_UNSIGNED_BYTE, GL_COLOR_ATTACHMENT0, 1};
     }
     throw std::invalid_argument("MesaReference: unknown colour format");
 }
@@ -251,6 +260,10 @@ struct MesaReference::Impl {
         }
         const GLenum status = gl.CheckFramebufferStatus(GL_FRAMEBUFFER);
         if (status != GL_FRAMEBUFFER_COMPLETE) {
+            gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
+            gl.DeleteFramebuffers(1, &fb.fbo);
+            glDeleteTextures(1, &fb.color);
+            if (fb.depth) glDeleteTextures(1, &fb.depth);
             std::ostringstream s;
             s << "MesaReference: framebuffer " << name(t.colorFormat) << " + "
               << (t.depthFormat ? name(*t.depthFormat) : "no depth") << " incomplete (0x" << std::hex << status << ")";
@@ -638,20 +651,32 @@ std::string MesaReference::driver() const {
 
 FormatCheck MesaReference::checkColorFormat(ColorFormat format) {
     TargetImage probe(4, 4, format, std::nullopt);
-    const auto& fb = impl_->framebufferFor(probe);
-    glBindTexture(GL_TEXTURE_2D, fb.color);
+    std::ostringstream s;
+    s << name(format) << ": ";
+    const Impl::Framebuffer* fb = nullptr;
+    try {
+        fb = &impl_->framebufferFor(probe);
+    } catch (const std::runtime_error& e) { // e.g. not colour-renderable: an incomplete framebuffer
+        while (glGetError() != GL_NO_ERROR) {
+        }
+        s << "Mesa cannot render to it (" << e.what() << "): not compared";
+        return {false, s.str()};
+    }
+    glBindTexture(GL_TEXTURE_2D, fb->color);
     static constexpr GLenum QUERIES[] = {GL_TEXTURE_RED_SIZE, GL_TEXTURE_GREEN_SIZE, GL_TEXTURE_BLUE_SIZE,
                                          GL_TEXTURE_ALPHA_SIZE, GL_TEXTURE_LUMINANCE_SIZE};
     std::array<GLint, 5> got{};
     for (std::size_t i = 0; i < got.size(); ++i) glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, QUERIES[i], &got[i]);
     checkGl("checkColorFormat");
-    const auto want = channelBits(format);
-    // Our L8 is Mesa's luminance (reported as LUMINANCE_SIZE); every other format
-    // must report exactly its R, G, B, A bits and no luminance.
-    bool exact = got[4] == 0;
-    for (std::size_t i = 0; i < 4; ++i) exact = exact && got[i] == want[i];
-    std::ostringstream s;
-    s << name(format) << ": Mesa stores R" << got[0] << " G" << got[1] << " B" << got[2] << " A" << got[3];
+    // Our L8 is GL's luminance (its bits reported as LUMINANCE_SIZE, none as R);
+    // every other format must report exactly its R, G, B, A bits and no luminance.
+    std::array<int, 5> want{};
+    const auto bits = channelBits(format);
+    std::copy(bits.begin(), bits.end(), want.begin());
+    if (format == ColorFormat::L8) std::swap(want[0], want[4]);
+    bool exact = true;
+    for (std::size_t i = 0; i < want.size(); ++i) exact = exact && got[i] == want[i];
+    s << "Mesa stores R" << got[0] << " G" << got[1] << " B" << got[2] << " A" << got[3];
     if (got[4]) s << " L" << got[4];
     s << (exact ? " (exact)" : " (not our bits: not compared)");
     return {exact, s.str()};

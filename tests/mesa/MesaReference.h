@@ -5,6 +5,14 @@
 // whose attachments have the target's exact formats, then reads the result back
 // into our layouts (our row 0 is the top row, GL's the bottom one).
 //
+// Colour attachments: RGBA8, RGB8, RGB565, RGBA4 (our RGBA4444), RGB5_A1 (our
+// RGBA5551), LUMINANCE8 (our L8: GL writes the fragment's R and reads
+// (L, L, L, 1), as we do) and ALPHA8 (A8), all colour-renderable in Mesa's
+// compatibility profile. Depth: D16, D24S8, D32F, D32FS8. Upload and read-back
+// use the client types whose bytes are our layouts (GL_UNSIGNED_SHORT_5_6_5 etc.
+// for the native 16-bit words), so they are copies; checkColorFormat() queries
+// the bits Mesa actually stores.
+//
 // What maps onto GL here: matrices, culling and winding, shade model, polygon
 // offset, user clip planes, lighting, texture units (2D, the five environments),
 // fog, points and lines, scissor, alpha test, two-sided stencil, depth, blending,

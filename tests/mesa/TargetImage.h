@@ -15,21 +15,20 @@
 
 namespace tessera::test::mesa {
 
-// TODO(#4): replace by rast::ColorFormat once the colour formats land in Surface.h.
-enum class ColorFormat : std::uint8_t { RGBA8 };
+using rast::ColorFormat;
+// bytesPerPixel(ColorFormat) is rast::bytesPerPixel (Surface.h), found by ADL.
 
-/// Bytes per pixel of a colour format.
-inline int bytesPerPixel(ColorFormat format) noexcept {
-    switch (format) {
-    case ColorFormat::RGBA8: return 4;
-    }
-    return 4;
-}
-
-/// Bits of R, G, B, A stored by a colour format (0: channel absent).
+/// Bits of R, G, B, A stored by a colour format (0: channel absent). L8's
+/// luminance counts as R: it is written from the fragment's R (Surface.h).
 inline std::array<int, 4> channelBits(ColorFormat format) noexcept {
     switch (format) {
     case ColorFormat::RGBA8: return {8, 8, 8, 8};
+    case ColorFormat::RGB8: return {8, 8, 8, 0};
+    case ColorFormat::RGB565: return {5, 6, 5, 0};
+    case ColorFormat::RGBA4444: return {4, 4, 4, 4};
+    case ColorFormat::RGBA5551: return {5, 5, 5, 1};
+    case ColorFormat::L8: return {8, 0, 0, 0};
+    case ColorFormat::A8: return {0, 0, 0, 8};
     }
     return {8, 8, 8, 8};
 }
@@ -37,6 +36,12 @@ inline std::array<int, 4> channelBits(ColorFormat format) noexcept {
 inline const char* name(ColorFormat format) noexcept {
     switch (format) {
     case ColorFormat::RGBA8: return "RGBA8";
+    case ColorFormat::RGB8: return "RGB8";
+    case ColorFormat::RGB565: return "RGB565";
+    case ColorFormat::RGBA4444: return "RGBA4444";
+    case ColorFormat::RGBA5551: return "RGBA5551";
+    case ColorFormat::L8: return "L8";
+    case ColorFormat::A8: return "A8";
     }
     return "?";
 }
@@ -98,6 +103,7 @@ struct TargetImage {
         s.height = height;
         s.color.pixels = color.data();
         s.color.rowStride = static_cast<std::size_t>(width) * static_cast<std::size_t>(bytesPerPixel(colorFormat));
+        s.color.format = colorFormat;
         if (depthFormat) {
             s.depth.format = *depthFormat;
             s.depth.rowStride = static_cast<std::size_t>(width);
@@ -142,15 +148,26 @@ struct TargetImage {
     }
 
     /// The stored channels of a pixel as integers in the format's own bits
-    /// (R, G, B, A; absent channels 0).
+    /// (R, G, B, A; absent channels 0; L8's luminance as R).
     std::array<unsigned, 4> channels(int x, int y) const noexcept {
         const std::uint8_t* p = &color[index(x, y) * static_cast<std::size_t>(bytesPerPixel(colorFormat))];
+        std::uint16_t word = 0; // the 16-bit formats: one native word (GL_UNSIGNED_SHORT_5_6_5 etc.)
+        if (bytesPerPixel(colorFormat) == 2) std::memcpy(&word, p, 2);
+        const unsigned w = word;
         switch (colorFormat) {
         case ColorFormat::RGBA8: return {p[0], p[1], p[2], p[3]};
+        case ColorFormat::RGB8: return {p[0], p[1], p[2], 0};
+        case ColorFormat::RGB565: return {w >> 11 & 0x1Fu, w >> 5 & 0x3Fu, w & 0x1Fu, 0};
+        case ColorFormat::RGBA4444: return {w >> 12 & 0xFu, w >> 8 & 0xFu, w >> 4 & 0xFu, w & 0xFu};
+        case ColorFormat::RGBA5551: return {w >> 11 & 0x1Fu, w >> 6 & 0x1Fu, w >> 1 & 0x1Fu, w & 0x1u};
+        case ColorFormat::L8: return {p[0], 0, 0, 0};
+        case ColorFormat::A8: return {0, 0, 0, p[0]};
         }
         return {};
     }
-    /// The pixel as RGBA8 for viewing (channels expanded to 8 bits; absent alpha opaque).
+    /// The pixel as RGBA8 for viewing: channels expanded to 8 bits, absent alpha
+    /// opaque, L8 as grey; A8 as grey too (its alpha as the grey level), since an
+    /// image of (0, 0, 0, A) shows nothing.
     std::array<std::uint8_t, 4> rgba8(int x, int y) const noexcept {
         const auto c = channels(x, y);
         const auto bits = channelBits(colorFormat);
@@ -160,6 +177,8 @@ struct TargetImage {
                 const unsigned maxv = (1u << bits[k]) - 1u;
                 out[k] = static_cast<std::uint8_t>((c[k] * 255u + maxv / 2) / maxv);
             }
+        if (colorFormat == ColorFormat::L8) out[1] = out[2] = out[0];
+        if (colorFormat == ColorFormat::A8) out = {out[3], out[3], out[3], 255};
         return out;
     }
 };
