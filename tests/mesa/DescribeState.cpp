@@ -72,6 +72,12 @@ std::string describe(const rast::PipelineState& st, const rast::Uniforms& u, con
       << (st.cull == rast::CullMode::None ? "NONE" : st.cull == rast::CullMode::Back ? "BACK" : "FRONT") << '\n';
     if (st.lighting) s << indent << "lighting on, " << st.lightCount << " lights\n";
     if (st.fog != rast::FogMode::None) s << indent << "fog mode " << static_cast<int>(st.fog) << '\n';
+    if (st.dither) s << indent << "dither on\n";
+    if (st.sampleAlphaToCoverage || st.sampleAlphaToOne || st.sampleCoverage || !st.multisample)
+        s << indent << "multisample " << (st.multisample ? "on" : "off") << ", alpha to coverage "
+          << (st.sampleAlphaToCoverage ? "on" : "off") << ", alpha to one " << (st.sampleAlphaToOne ? "on" : "off")
+          << ", sample coverage " << (st.sampleCoverage ? "on" : "off") << " value " << u.sampleCoverageValue
+          << (u.sampleCoverageInvert ? " inverted" : "") << '\n';
     if (st.scissorTest) {
         s << indent << "scissor ";
         rect(s, u.scissor);
@@ -123,6 +129,7 @@ std::string describe(const rast::ClearParams& c) {
         s << " scissor ";
         rect(s, c.scissor);
     }
+    if (c.dither) s << " dither";
     return s.str();
 }
 

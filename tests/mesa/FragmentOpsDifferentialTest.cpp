@@ -3,8 +3,9 @@
 // colour format (all seven of Surface.h) and depth format, with random colour,
 // depth and stencil contents and 2–3 overlapping rectangles (plus, at times,
 // clears), each with random alpha test, two-sided stencil, depth test and
-// write, blending or logic op, colour mask and scissor; both renderers draw them
-// and the results must agree. A seed is the same test on every driver; one whose
+// write, blending or logic op, colour mask, scissor and (ignored on these
+// single-sampled targets) multisample operations; both renderers draw them and
+// the results must agree. A seed is the same test on every driver; one whose
 // format the driver does not store with exactly our bits is skipped (counted,
 // and warned about) and the next seed taken.
 //
@@ -265,6 +266,16 @@ void addDraw(Rng& rng, Combination& c, const std::string& driver) {
         st.logicOp = pick<rast::LogicOp>(rng, 16);
     }
     for (auto& m : st.colorWriteMask) m = chance(rng, 0.8);
+    // The multisample operations, now and then: on these single-sampled
+    // targets both must ignore them (§4.1.3: only with SAMPLE_BUFFERS = 1).
+    if (chance(rng, 0.1)) {
+        st.multisample = chance(rng, 0.8);
+        st.sampleAlphaToCoverage = chance(rng, 0.5);
+        st.sampleAlphaToOne = chance(rng, 0.5);
+        st.sampleCoverage = chance(rng, 0.5);
+        u.sampleCoverageValue = static_cast<float>(uniform(rng, 0, 4)) / 4.0f;
+        u.sampleCoverageInvert = chance(rng, 0.5);
+    }
 
     c.operations.emplace_back(std::move(cmd));
 }

@@ -34,6 +34,7 @@ namespace {
     X(StencilMaskSeparate)                                                                                             \
     X(PointParameterf)                                                                                                 \
     X(PointParameterfv)                                                                                                \
+    X(SampleCoverage)                                                                                                  \
     X(GenFramebuffers)                                                                                                 \
     X(DeleteFramebuffers)                                                                                              \
     X(BindFramebuffer)                                                                                                 \
@@ -189,6 +190,9 @@ void setEnabled(GLenum cap, bool on) {
     else
         glDisable(cap);
 }
+
+constexpr const char* DITHER_REFUSED =
+    "MesaReference: dithering is refused, its patterns are the implementation's (GLES 1.1 §4.1.8)";
 
 /// Rows reversed: our row 0 is the top row, GL's row 0 the bottom one.
 std::vector<std::uint8_t> flipRows(const std::uint8_t* src, int width, int height, int bytesPerPixel) {
@@ -347,6 +351,7 @@ struct MesaReference::Impl {
             const auto r = toGlRect(p.scissor, t.height);
             glScissor(r[0], r[1], r[2], r[3]);
         }
+        if (p.dither) throw std::invalid_argument(DITHER_REFUSED);
         glDisable(GL_DITHER);
         glColorMask(p.colorWriteMask[0], p.colorWriteMask[1], p.colorWriteMask[2], p.colorWriteMask[3]);
         glDepthMask(GL_TRUE);
@@ -398,6 +403,7 @@ struct MesaReference::Impl {
         if (in.pointSize.data)
             throw std::invalid_argument("MesaReference: OES_point_size_array streams have no desktop GL equivalent");
         if (!in.position.data) throw std::invalid_argument("MesaReference: a draw needs a position stream");
+        if (st.dither) throw std::invalid_argument(DITHER_REFUSED);
 
         // Eye-space inputs (lights, clip planes) are given with an identity
         // model-view: GL transforms them by the current one when they are set.
@@ -604,6 +610,16 @@ struct MesaReference::Impl {
             glDepthMask(GL_FALSE);
         }
 
+        // Multisample fragment operations (§4.1.3). The targets are single-sampled
+        // (the framebuffer has no sample buffers), so GL skips them, as we do
+        // with Surfaces::samples = 1; set anyway, so that a draw enabling them
+        // checks that both ignore them.
+        setEnabled(GL_MULTISAMPLE, st.multisample);
+        setEnabled(GL_SAMPLE_ALPHA_TO_COVERAGE, st.sampleAlphaToCoverage);
+        setEnabled(GL_SAMPLE_ALPHA_TO_ONE, st.sampleAlphaToOne);
+        setEnabled(GL_SAMPLE_COVERAGE, st.sampleCoverage);
+        gl.SampleCoverage(u.sampleCoverageValue, u.sampleCoverageInvert ? GL_TRUE : GL_FALSE);
+
         // Blending (§4.1.7) or the logic op (§4.1.9), which replaces it.
         setEnabled(GL_BLEND, st.blend.enabled);
         gl.BlendFuncSeparate(glBlendFactor(st.blend.srcColor), glBlendFactor(st.blend.dstColor),
@@ -612,7 +628,7 @@ struct MesaReference::Impl {
         gl.BlendColor(u.blendColor[0], u.blendColor[1], u.blendColor[2], u.blendColor[3]);
         setEnabled(GL_COLOR_LOGIC_OP, st.logicOpEnabled);
         glLogicOp(glLogicOpOf(st.logicOp));
-        glDisable(GL_DITHER); // not built in the rasterizer yet
+        glDisable(GL_DITHER); // refused in draw(): the dither patterns are the implementation's (§4.1.8)
         glColorMask(st.colorWriteMask[0], st.colorWriteMask[1], st.colorWriteMask[2], st.colorWriteMask[3]);
     }
 };
