@@ -21,8 +21,9 @@
 //     coverage is identical) and one colour and one depth over their area;
 //   * colours lie on the format's grid (k / (2^bits − 1); 8 bits for a channel
 //     the format lacks), so conversion is exact. Off the grid, GL lets the
-//     conversion to fewer than 8 bits give either of the two nearest values,
-//     and llvmpipe and we choose differently;
+//     conversion to fewer than 8 bits give either of the two nearest values
+//     (see the conversion test at the end), and llvmpipe and we choose
+//     differently;
 //   * fragment and cleared depths are 0 or k/64 > 1/2, stored depths (2k + 1)/128,
 //     0 or 1. GL lets the conversion to a unorm depth round or truncate ("rounding
 //     to nearest is preferred", GL 4.5 §2.3.5.2), and softpipe truncates: for a
@@ -38,7 +39,8 @@
 // bits dropped), softpipe and we in float.
 //
 // Known driver deviations from the spec are avoided by inputs that by the spec
-// give the same result (MesaQuirks).
+// give the same result (MesaQuirks); a test at the end checks they are still
+// where quirksOf() says.
 #include "mesa/DescribeState.h"
 #include "mesa/MesaFixture.h"
 #include "support/DrawBuilders.h"
@@ -533,4 +535,123 @@ TEST_CASE("Mesa: random fragment operations agree with Mesa", "[mesa][fragment]"
     WARN(details.str()); // the summary, always shown
     CHECK(all.failed == 0);
     CHECK(all.run == count);
+}
+
+// The conversion of fragment colours that are not on the format's grid: every
+// 8-bit value v/255 in every channel, one pixel each, drawn without blending.
+// No v/255 lies halfway between two 4-, 5- or 6-bit values (v·(2^b − 1)/255 is
+// never an odd multiple of 1/2 for b = 4, 5, 6), so rounding to nearest has one
+// answer, and ours must be it.
+//
+// GL leaves a freedom here: the colour is first rounded to nearest with m bits,
+// m at least the framebuffer's (GLES 1.1 §2.12.9, GL 1.1 §2.13.9), then, with
+// dithering off, "truncated" to the framebuffer's bits (§4.1.8, GL 1.1 §4.1.6).
+// We take m = b (so the truncation changes nothing), softpipe too; llvmpipe
+// takes m = 8 and then drops the low bits for 5- and 6-bit channels, so its
+// value is the other of the two nearest ones for some v. Both are conforming:
+// Mesa's values must be one of the two representable values nearest v·(2^b −
+// 1)/255, and equal ours for 8-bit channels. The differential test above keeps
+// its colours on the format's grid, where every m gives the same value.
+TEST_CASE("Mesa: 8-bit colours convert to every format as the spec allows", "[mesa][fragment]") {
+    MesaReference& mesa = sharedMesa();
+    const std::string driver = mesa.driver();
+    rast::Rasterizer ours(rast::RasterizerOptions{0});
+    std::ostringstream report;
+    for (ColorFormat f : ALL_COLOR_FORMATS) {
+        if (!mesa.checkColorFormat(f).exact) continue; // warned about by the round-trip test
+        Combination c;
+        c.initial = TargetImage(W, H, f, std::nullopt);
+        std::array<std::array<int, 4>, 256> values{};
+        for (int v = 0; v < 256; ++v) {
+            const int x = v % W, y = v / W;
+            const std::vector<float>& pos = c.streams.emplace_back(rectangle(x, y, x + 1, y + 1, 0.75f, true));
+            rast::DrawCommand cmd = tessera::test::makeDraw(pos);
+            values[static_cast<std::size_t>(v)] = {v, 255 - v, (v + 85) % 256, (v + 170) % 256};
+            for (std::size_t k = 0; k < 4; ++k)
+                cmd.uniforms.color[k] = static_cast<float>(values[static_cast<std::size_t>(v)][k]) / 255.0f;
+            c.operations.emplace_back(std::move(cmd));
+        }
+        TargetImage mine = c.initial, theirs = c.initial;
+        renderOurs(ours, mine, c.operations);
+        mesa.render(theirs, c.operations);
+
+        const auto bits = channelBits(f);
+        int checked = 0, nearest = 0, otherNeighbour = 0, wrong = 0;
+        std::ostringstream firstWrong;
+        for (int v = 0; v < 256; ++v) {
+            const auto a = mine.channels(v % W, v / W), b = theirs.channels(v % W, v / W);
+            for (std::size_t k = 0; k < 4; ++k) {
+                if (bits[k] == 0) continue;
+                // x = num/255 exactly; floor, ceiling and nearest in integers.
+                const int num = values[static_cast<std::size_t>(v)][k] * ((1 << bits[k]) - 1);
+                const int lo = num / 255, hi = (num + 254) / 255, round = (2 * num + 255) / 510;
+                ++checked;
+                INFO(name(f) << " channel " << k << " value " << values[static_cast<std::size_t>(v)][k] << "/255");
+                CHECK(int(a[k]) == round); // ours: rounded to nearest
+                const int m = static_cast<int>(b[k]);
+                if (m == round) ++nearest;
+                else if ((m == lo || m == hi) && bits[k] < 8) ++otherNeighbour;
+                else if (wrong++ < 4)
+                    firstWrong << " " << values[static_cast<std::size_t>(v)][k] << "/255 → " << m << " (ours "
+                               << a[k] << ");";
+            }
+        }
+        report << "mesa[" << driver << "] conversion " << name(f) << ": " << checked << " channel values, " << nearest
+               << " rounded to nearest, " << otherNeighbour << " the other nearest value\n";
+        INFO("mesa[" << driver << "] " << name(f) << ":" << firstWrong.str());
+        CHECK(wrong == 0);
+    }
+    std::filesystem::create_directories(TESSERA_TEST_OUTPUT_DIR);
+    std::ofstream(std::string(TESSERA_TEST_OUTPUT_DIR) + "/mesa-color-conversion-" + driver + ".txt") << report.str();
+    WARN(report.str());
+}
+
+// The driver quirks the differential test works around (MesaQuirks), each
+// shown on the input it avoids: Mesa must still differ from the spec exactly
+// where quirksOf() says, and we must not. When Mesa is fixed (or upgraded) this
+// fails, and quirksOf() is updated; a workaround never hides a difference of
+// ours, since by the spec it does not change the result.
+TEST_CASE("Mesa: the driver quirks worked around are where quirksOf says", "[mesa][fragment]") {
+    MesaReference& mesa = sharedMesa();
+    const std::string driver = mesa.driver();
+    rast::Rasterizer ours(rast::RasterizerOptions{0});
+    const std::vector<float> pos = rectangle(0, 0, W, H, 0.75f, true);
+    for (ColorFormat f : ALL_COLOR_FORMATS) {
+        if (!mesa.checkColorFormat(f).exact) continue;
+        const MesaQuirks quirks = quirksOf(driver, f);
+        INFO("mesa[" << driver << "] " << name(f));
+        TargetImage initial(W, H, f, std::nullopt);
+        std::fill(initial.color.begin(), initial.color.end(), std::uint8_t{0x55});
+
+        // Alpha 0 GREATER the reference −0.25: clamped to 0 (§4.1.4), so the test fails.
+        rast::DrawCommand alpha = tessera::test::makeDraw(pos);
+        alpha.uniforms.color = {1, 1, 1, 0};
+        alpha.state.alphaFunc = rast::CompareFunc::Greater;
+        alpha.uniforms.alphaRef = -0.25f;
+        {
+            const std::vector<Operation> ops{alpha};
+            TargetImage mine = initial, theirs = initial;
+            renderOurs(ours, mine, ops);
+            mesa.render(theirs, ops);
+            CHECK(mine.color == initial.color);
+            CHECK((theirs.color != initial.color) == quirks.unclampedAlphaRef);
+        }
+        if (f != ColorFormat::A8) continue;
+        // A8 at 128/255, alpha REVERSE_SUBTRACT(ONE, ONE) of 64/255: 64; with the
+        // colour equation ADD instead, 192.
+        std::fill(initial.color.begin(), initial.color.end(), std::uint8_t{128});
+        rast::DrawCommand blend = tessera::test::makeDraw(pos);
+        blend.uniforms.color = {1, 1, 1, 64.0f / 255.0f};
+        blend.state.blend.enabled = true;
+        blend.state.blend.srcColor = blend.state.blend.dstColor = rast::BlendFactor::One;
+        blend.state.blend.srcAlpha = blend.state.blend.dstAlpha = rast::BlendFactor::One;
+        blend.state.blend.colorEquation = rast::BlendEquation::Add;
+        blend.state.blend.alphaEquation = rast::BlendEquation::ReverseSubtract;
+        const std::vector<Operation> ops{blend};
+        TargetImage mine = initial, theirs = initial;
+        renderOurs(ours, mine, ops);
+        mesa.render(theirs, ops);
+        CHECK(mine.channels(0, 0)[3] == 64u);
+        CHECK(theirs.channels(0, 0)[3] == (quirks.alphaOnlyBlendsWithColorEquation ? 192u : 64u));
+    }
 }
