@@ -404,6 +404,10 @@ struct MesaReference::Impl {
             throw std::invalid_argument("MesaReference: OES_point_size_array streams have no desktop GL equivalent");
         if (!in.position.data) throw std::invalid_argument("MesaReference: a draw needs a position stream");
         if (st.dither) throw std::invalid_argument(DITHER_REFUSED);
+        if (st.perPixelLighting)
+            throw std::invalid_argument("MesaReference: per-pixel lighting has no fixed-function GL equivalent");
+        if (st.fog != rast::FogMode::None && st.fogDistance == rast::FogDistance::Radial)
+            throw std::invalid_argument("MesaReference: radial fog distance (NV_fog_distance) is not mapped");
 
         // Eye-space inputs (lights, clip planes) are given with an identity
         // model-view: GL transforms them by the current one when they are set.
@@ -525,7 +529,7 @@ struct MesaReference::Impl {
         glColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE);
         setEnabled(GL_COLOR_MATERIAL, st.colorMaterial);
         setEnabled(GL_NORMALIZE, st.normalize);
-        glDisable(GL_RESCALE_NORMAL);
+        setEnabled(GL_RESCALE_NORMAL, st.rescaleNormal);
     }
 
     void textureUnits(const rast::PipelineState& st, const rast::Uniforms& u, const rast::VertexInput& in,
@@ -565,7 +569,8 @@ struct MesaReference::Impl {
         // The fragment's depth as the fog coordinate: Mesa uses |z_eye| for it, our
         // distance; per fragment (the NICEST hint), as we evaluate it.
         glFogi(GL_FOG_COORD_SRC, GL_FRAGMENT_DEPTH);
-        glHint(GL_FOG_HINT, GL_NICEST);
+        // fogPerVertex as the FASTEST hint; how Mesa honours the hint is its own.
+        glHint(GL_FOG_HINT, st.fogPerVertex ? GL_FASTEST : GL_NICEST);
         glFogfv(GL_FOG_COLOR, u.fogColor.data());
         glFogf(GL_FOG_START, u.fogStart);
         glFogf(GL_FOG_END, u.fogEnd);

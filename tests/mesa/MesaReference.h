@@ -14,14 +14,16 @@
 // the bits Mesa actually stores.
 //
 // What maps onto GL here: matrices, culling and winding, shade model, polygon
-// offset, user clip planes, lighting, texture units (2D, the five environments),
-// fog, points and lines, scissor, the multisample operations (GL_MULTISAMPLE,
+// offset, user clip planes, lighting (GL_RESCALE_NORMAL too), texture units
+// (2D, the five environments), fog (per vertex as the FASTEST hint), points and
+// lines, scissor, the multisample operations (GL_MULTISAMPLE,
 // SAMPLE_ALPHA_TO_COVERAGE, SAMPLE_ALPHA_TO_ONE, SAMPLE_COVERAGE: no-ops here,
 // as a TargetImage is single-sampled and so are we with samples = 1), alpha
 // test, two-sided stencil, depth, blending, logic op, colour mask. Not mappable,
 // so refused with std::invalid_argument: dithering (its patterns are the
-// implementation's), OES_point_size_array streams and indices out of range
-// (Tessera drops such primitives, GL's behaviour is undefined).
+// implementation's), per-pixel lighting, radial fog distance (not mapped),
+// OES_point_size_array streams and indices out of range (Tessera drops such
+// primitives, GL's behaviour is undefined).
 //
 // One process has one OSMesa screen (the driver is picked by GALLIUM_DRIVER when
 // the first context is made), so tests keep one MesaReference for the process.
