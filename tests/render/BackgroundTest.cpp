@@ -7,14 +7,12 @@
 //     C = (90, 100, 110, 120) D = (130, 140, 150, 160)
 // shown in a 4×4 target. Pixel x of the viewport samples image column
 // floor(cropX + (x + ½)·cropW / 4) (NEAREST at the centre), likewise rows.
-#include <engine/Graphics3D.h>
-#include <engine/Mesh.h>
+#include "SceneBuilders.h"
 
 #include <catch2/catch.hpp>
 
 #include <array>
 #include <memory>
-#include <span>
 #include <vector>
 
 using namespace tessera;
@@ -53,11 +51,7 @@ void render(World& world, Image2D& image, Graphics3D& g3d) {
     g3d.releaseTarget();
 }
 
-Px at(const Image2D& img, int x, int y) {
-    const int bpp = Image2D::bytesPerPixel(img.getFormat());
-    const std::uint8_t* p = img.pixels().data() + (static_cast<std::size_t>(y) * img.getWidth() + x) * bpp;
-    return {p[0], p[1], p[2], bpp == 4 ? p[3] : 255};
-}
+Px at(const Image2D& img, int x, int y) { return tessera::test::pixelAt(img, x, y); }
 
 void requireImage(const Image2D& img, const std::array<std::array<Px, 4>, 4>& expected) {
     for (int y = 0; y < 4; ++y)
@@ -67,19 +61,7 @@ void requireImage(const Image2D& img, const std::array<std::array<Px, 4>, 4>& ex
         }
 }
 
-/// A unit square facing the camera at eye depth −z, flat colour `rgb`.
-Ref<Mesh> square(float z, glm::vec3 rgb) {
-    const std::vector<float> pos = {-1, -1, -z, 1, -1, -z, 1, 1, -z, -1, 1, -z};
-    auto positions = std::make_shared<VertexArray>(4, 3, VertexArray::FLOAT);
-    positions->set(0, 4, std::span<const float>(pos));
-    auto vb = std::make_shared<VertexBuffer>();
-    vb->setPositions(positions, 1.0f);
-    vb->setDefaultColor({rgb, 1.0f});
-    auto app = std::make_shared<Appearance>();
-    return std::make_shared<Mesh>(vb, std::vector<Ref<IndexBuffer>>{std::make_shared<IndexBuffer>(
-                                          std::vector<std::uint32_t>{0, 1, 2, 0, 2, 3})},
-                                  std::vector<Ref<Appearance>>{app});
-}
+using tessera::test::square;
 
 } // namespace
 
