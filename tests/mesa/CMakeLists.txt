@@ -20,27 +20,34 @@ add_executable(mesa_tests
   MesaFixture.h
   MesaRoundTripTest.cpp
   FragmentOpsDifferentialTest.cpp
+  LightingDifferentialTest.cpp
 )
-target_link_libraries(mesa_tests PRIVATE tessera_test_mesa tessera_test_support tessera_test_main)
+target_link_libraries(mesa_tests PRIVATE tessera_test_mesa tessera_test_support tessera_test_reference
+  tessera_test_main)
 tessera_set_warnings(mesa_tests)
 
+# The settings that cut llvmpipe's compile time without changing results:
+#   LP_NUM_THREADS=0           rasterize on the calling thread (small targets)
+#   GALLIVM_PERF=nopt          no LLVM optimisation passes (same IR, same results)
+#   LP_NATIVE_VECTOR_WIDTH=128 4-wide code, quicker to compile (same per-lane arithmetic)
+#   MESA_SHADER_CACHE_DIR      the compiled-shader cache in the build tree, not ~/.cache
 foreach(driver llvmpipe softpipe)
-  add_test(NAME "mesa: fragment ops (${driver})" COMMAND mesa_tests)
+  set(mesa_env "GALLIUM_DRIVER=${driver};LP_NUM_THREADS=0;GALLIVM_PERF=nopt;LP_NATIVE_VECTOR_WIDTH=128;MESA_SHADER_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/shader-cache")
+  # Everything but the lighting test (the round trip, the fragment operations).
   # llvmpipe compiles code for every new fragment state and target format, some
   # 5000 here, which is most of the test's time (the 16-bit formats' code takes
-  # twice as long as the 8-bit ones'); settings that cut it without changing results:
-  #   LP_NUM_THREADS=0           rasterize on the calling thread (32×32 targets)
-  #   GALLIVM_PERF=nopt          no LLVM optimisation passes (same IR, same results)
-  #   LP_NATIVE_VECTOR_WIDTH=128 4-wide code, quicker to compile (same per-lane arithmetic)
-  #   MESA_SHADER_CACHE_DIR      the compiled-shader cache in the build tree, not ~/.cache
-  # Cold, about 70 s of CPU for llvmpipe (one core; wall time more on a loaded
-  # machine); warm, a few seconds.
-  set_tests_properties("mesa: fragment ops (${driver})" PROPERTIES
-    ENVIRONMENT "GALLIUM_DRIVER=${driver};LP_NUM_THREADS=0;GALLIVM_PERF=nopt;LP_NATIVE_VECTOR_WIDTH=128;MESA_SHADER_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/shader-cache"
-    LABELS mesa)
-  if(TESSERA_ASAN)
-    # Mesa's own leaks (lsan-mesa.supp says which) must not fail the test.
-    set_property(TEST "mesa: fragment ops (${driver})" APPEND PROPERTY
-      ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan-mesa.supp:print_suppressions=0")
-  endif()
+  # twice as long as the 8-bit ones'). Cold, about 70 s of CPU for llvmpipe (one
+  # core; wall time more on a loaded machine); warm, a few seconds.
+  add_test(NAME "mesa: fragment ops (${driver})" COMMAND mesa_tests "~[lighting]")
+  # Per-vertex lighting (LightingDifferentialTest.cpp): a few dozen states, one
+  # vertex shader each for llvmpipe.
+  add_test(NAME "mesa: lighting (${driver})" COMMAND mesa_tests "[lighting]")
+  foreach(test "mesa: fragment ops (${driver})" "mesa: lighting (${driver})")
+    set_tests_properties("${test}" PROPERTIES ENVIRONMENT "${mesa_env}" LABELS mesa)
+    if(TESSERA_ASAN)
+      # Mesa's own leaks (lsan-mesa.supp says which) must not fail the test.
+      set_property(TEST "${test}" APPEND PROPERTY
+        ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan-mesa.supp:print_suppressions=0")
+    endif()
+  endforeach()
 endforeach()

@@ -60,6 +60,66 @@ void mask(std::ostream& s, const std::array<bool, 4>& m) {
     s << (m[0] ? 'R' : '-') << (m[1] ? 'G' : '-') << (m[2] ? 'B' : '-') << (m[3] ? 'A' : '-');
 }
 
+void rgb3(std::ostream& s, const std::array<float, 3>& v) { s << '(' << v[0] << ", " << v[1] << ", " << v[2] << ')'; }
+
+const char* onOff(bool on) { return on ? "on" : "off"; }
+
+bool isIdentity(const rast::Mat4& m) { return m == rast::IDENTITY; }
+
+/// A column-major matrix, one row after the other.
+void matrix(std::ostream& s, const std::string& indent, const char* what, const rast::Mat4& m) {
+    s << indent << what << " (rows)";
+    for (int r = 0; r < 4; ++r) {
+        s << (r ? "; " : " ");
+        for (int c = 0; c < 4; ++c) s << (c ? " " : "") << m[static_cast<std::size_t>(4 * c + r)];
+    }
+    s << '\n';
+}
+
+/// §2.12.1's state: the flags, the light model, the material and each light on.
+void lighting(std::ostream& s, const rast::PipelineState& st, const rast::Uniforms& u, const std::string& indent) {
+    s << indent << "lighting on, " << st.lightCount << " lights, two-sided " << onOff(st.twoSidedLighting)
+      << ", local viewer " << onOff(st.localViewer) << ", colour material " << onOff(st.colorMaterial)
+      << " (ambient and diffuse), normalize " << onOff(st.normalize) << ", rescale normal " << onOff(st.rescaleNormal)
+      << (st.perPixelLighting ? ", per pixel" : "") << '\n';
+    s << indent << "  light model ambient ";
+    rgba(s, u.lightModelAmbient);
+    s << "; current normal ";
+    rgb3(s, u.normal);
+    s << '\n';
+    const rast::MaterialParams& m = u.material;
+    s << indent << "  material ambient ";
+    rgba(s, m.ambient);
+    s << " diffuse ";
+    rgba(s, m.diffuse);
+    s << " specular ";
+    rgba(s, m.specular);
+    s << " emission ";
+    rgba(s, m.emission);
+    s << " shininess " << m.shininess << '\n';
+    for (int i = 0; i < st.lightCount && i < rast::MAX_LIGHTS; ++i) {
+        const rast::LightParams& l = u.lights[static_cast<std::size_t>(i)];
+        s << indent << "  light " << i << (l.position[3] == 0.0f ? " directional" : l.spotCutoff != 180.0f ? " spot" : " point")
+          << " position (eye) ";
+        rgba(s, l.position);
+        s << " ambient ";
+        rgba(s, l.ambient);
+        s << " diffuse ";
+        rgba(s, l.diffuse);
+        s << " specular ";
+        rgba(s, l.specular);
+        if (l.spotCutoff != 180.0f) {
+            s << " spot direction ";
+            rgb3(s, l.spotDirection);
+            s << " exponent " << l.spotExponent << " cut-off " << l.spotCutoff;
+        }
+        if (l.position[3] != 0.0f)
+            s << " attenuation " << l.constantAttenuation << ", " << l.linearAttenuation << ", "
+              << l.quadraticAttenuation;
+        s << '\n';
+    }
+}
+
 } // namespace
 
 std::string describe(const rast::PipelineState& st, const rast::Uniforms& u, const std::string& indent) {
@@ -70,7 +130,9 @@ std::string describe(const rast::PipelineState& st, const rast::Uniforms& u, con
     s << ", shade " << (st.shadeModel == rast::ShadeModel::Flat ? "FLAT" : "SMOOTH") << ", front face "
       << (st.frontFace == rast::FrontFace::CCW ? "CCW" : "CW") << ", cull "
       << (st.cull == rast::CullMode::None ? "NONE" : st.cull == rast::CullMode::Back ? "BACK" : "FRONT") << '\n';
-    if (st.lighting) s << indent << "lighting on, " << st.lightCount << " lights\n";
+    if (!isIdentity(u.modelView)) matrix(s, indent, "model-view", u.modelView);
+    if (!isIdentity(u.projection)) matrix(s, indent, "projection", u.projection);
+    if (st.lighting) lighting(s, st, u, indent);
     if (st.fog != rast::FogMode::None) s << indent << "fog mode " << static_cast<int>(st.fog) << '\n';
     if (st.dither) s << indent << "dither on\n";
     if (st.sampleAlphaToCoverage || st.sampleAlphaToOne || st.sampleCoverage || !st.multisample)
