@@ -17,9 +17,10 @@ target_compile_definitions(tessera_test_support PUBLIC
 tessera_set_warnings(tessera_test_support)
 
 # The references written from the definitions: the int64/double rasterizer and
-# the double-precision lighting equation (public rasterizer headers only).
+# the double-precision lighting equation, with the seeded random inputs the
+# lighting tests feed it (public rasterizer headers only).
 add_library(tessera_test_reference STATIC support/ReferenceRasterizer.cpp
-  support/LightingReference.cpp)
+  support/LightingReference.cpp support/RandomLighting.cpp)
 target_include_directories(tessera_test_reference PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tessera_test_reference PUBLIC tessera::rasterizer)
 tessera_set_warnings(tessera_test_reference)

@@ -16,9 +16,10 @@
 // GL_RESCALE_NORMAL under a uniform or a non-uniform scale, or both.
 //
 // How one vertex's lit colour is read back exactly (as in
-// tests/rasterizer/LightingReferenceTest.cpp, whose Frustum and ModelView
-// helpers are repeated here): size-1 points at pixel centres, or, for back
-// faces, tiny flat-shaded triangles inside one pixel covering its centre,
+// tests/rasterizer/LightingReferenceTest.cpp, whose random lights, materials,
+// normals and pixels and whose Frustum and ModelView helpers this test shares
+// through support/RandomLighting.h): size-1 points at pixel centres, or, for
+// back faces, tiny flat-shaded triangles inside one pixel covering its centre,
 // whose provoking (last) vertex is the lit sample; all three vertices carry its
 // normal and colour. Each sample has its own pixel of a 16×16 RGBA8 target and
 // the other pixels must keep the initial colour; we must write exactly one
@@ -52,7 +53,7 @@
 // which is rare but legitimate, so exact equality is not asked. One tolerance
 // serves every term: none needs more. Measured with Mesa 22.3.6 (llvmpipe
 // with LLVM 15, and softpipe), 3072 vertices each: every channel of every
-// vertex equal to ours, and both within 0.5 LSB of 255 × the reference (so
+// vertex equal to ours, and both within 0.5001 LSB of 255 × the reference (so
 // both round the exact value to nearest; neither is nearer), in every group
 // of the detail lines: negligible specular, specular with shininess ≤ 32 and
 // > 32, next to a terminator, next to a spot cone's edge. A difference of 2
@@ -74,6 +75,7 @@
 #include "mesa/MesaFixture.h"
 #include "support/DrawBuilders.h"
 #include "support/LightingReference.h"
+#include "support/RandomLighting.h"
 
 #include <catch2/catch.hpp>
 
@@ -84,15 +86,30 @@
 #include <filesystem>
 #include <fstream>
 #include <numbers>
-#include <random>
 #include <sstream>
 #include <string>
 #include <vector>
 
 using namespace tessera;
 using namespace tessera::test::mesa;
+using tessera::test::add;
+using tessera::test::dot;
+using tessera::test::Frustum;
+using tessera::test::halfVector;
+using tessera::test::length;
+using tessera::test::LightKind;
+using tessera::test::ModelView;
+using tessera::test::mul;
+using tessera::test::randomLight;
+using tessera::test::randomMaterial;
+using tessera::test::randomNormal;
+using tessera::test::randomPixels;
 using tessera::test::RefVec3;
 using tessera::test::RefVec4;
+using tessera::test::Rng;
+using tessera::test::sub;
+using tessera::test::towardsLight;
+using tessera::test::unit;
 
 namespace {
 
@@ -106,116 +123,16 @@ constexpr int MAX_REPORTED = 10;  // failing vertices printed in full
 /// The initial colour of every pixel: a sample pixel that keeps it was not drawn.
 constexpr std::array<std::uint8_t, 4> SENTINEL = {3, 250, 7, 129};
 
-// ---------------------------------------------------------------------------
-// Small double vector helpers and random numbers.
-
-RefVec3 add(const RefVec3& a, const RefVec3& b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
-RefVec3 sub(const RefVec3& a, const RefVec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-RefVec3 mul(const RefVec3& a, double s) { return {a[0] * s, a[1] * s, a[2] * s}; }
-double dot(const RefVec3& a, const RefVec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-double length(const RefVec3& v) { return std::sqrt(dot(v, v)); }
-RefVec3 unit(const RefVec3& v) { return mul(v, 1.0 / length(v)); }
-
-/// Deterministic random numbers from mt19937's standardised output (the
-/// <random> distributions differ between standard libraries).
-struct Rng {
-    std::mt19937 g;
-    explicit Rng(std::uint32_t seed) : g(seed) {}
-    double uni() { return double(g()) / 4294967296.0; }
-    double uni(double a, double b) { return a + (b - a) * uni(); }
-    int pick(int n) { return int(uni() * n); }
-    bool coin(double p = 0.5) { return uni() < p; }
-    RefVec3 direction() {
-        for (;;) {
-            const RefVec3 v = {uni(-1, 1), uni(-1, 1), uni(-1, 1)};
-            const double l2 = dot(v, v);
-            if (l2 > 0.01 && l2 <= 1.0) return unit(v);
-        }
-    }
-    rast::Vec4 color(double lo, double hi, double alpha = 1.0) {
-        return {float(uni(lo, hi)), float(uni(lo, hi)), float(uni(lo, hi)), float(alpha)};
-    }
-};
-
-// ---------------------------------------------------------------------------
-// Projection and model-view (as in LightingReferenceTest.cpp).
-
-/// glFrustum(−r, r, −t, t, n, f), written out from the GL definition.
-struct Frustum {
-    double n = 0.5, f = 60.0, r = 0.3, t = 0.3;
-    rast::Mat4 matrix() const {
-        rast::Mat4 m{};
-        m[0] = float(n / r);
-        m[5] = float(n / t);
-        m[10] = float(-(f + n) / (f - n));
-        m[11] = -1.0f;
-        m[14] = float(-2.0 * f * n / (f - n));
-        return m;
-    }
-    /// The eye-space point at depth z (< 0) on the ray through window point (wx, wy) (y down).
-    RefVec3 eyeAt(double wx, double wy, double z) const {
-        const double ndcX = 2.0 * wx / W - 1.0, ndcY = 1.0 - 2.0 * wy / H;
-        return {ndcX * -z * r / n, ndcY * -z * t / n, z};
-    }
-};
-
-/// An affine model-view (float, as drawn) and the double inverse of that float
-/// matrix, used only to place object positions; the reference recomputes eye
-/// positions and normals from the float inputs.
-struct ModelView {
-    rast::Mat4 m = rast::IDENTITY;
-    double inv[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
-    RefVec3 translation{0, 0, 0};
-
-    /// M = T·R·S: rotation by `angle` about `axis`, scale (sx, sy, sz), then translation.
-    static ModelView make(const RefVec3& axis, double angle, const RefVec3& scale, const RefVec3& translation) {
-        const RefVec3 a = unit(axis);
-        const double c = std::cos(angle), s = std::sin(angle), t = 1 - c;
-        const double R[3][3] = {{t * a[0] * a[0] + c, t * a[0] * a[1] - s * a[2], t * a[0] * a[2] + s * a[1]},
-                                {t * a[0] * a[1] + s * a[2], t * a[1] * a[1] + c, t * a[1] * a[2] - s * a[0]},
-                                {t * a[0] * a[2] - s * a[1], t * a[1] * a[2] + s * a[0], t * a[2] * a[2] + c}};
-        ModelView mv;
-        for (int r = 0; r < 3; ++r)
-            for (int col = 0; col < 3; ++col)
-                mv.m[std::size_t(4 * col + r)] = float(R[r][col] * scale[std::size_t(col)]);
-        for (int r = 0; r < 3; ++r) mv.m[std::size_t(12 + r)] = float(translation[std::size_t(r)]);
-        mv.m[3] = mv.m[7] = mv.m[11] = 0.0f;
-        mv.m[15] = 1.0f;
-        auto e = [&](int r, int col) { return double(mv.m[std::size_t(4 * col + r)]); };
-        double cof[3][3];
-        for (int r = 0; r < 3; ++r)
-            for (int col = 0; col < 3; ++col) {
-                const int r1 = (r + 1) % 3, r2 = (r + 2) % 3, c1 = (col + 1) % 3, c2 = (col + 2) % 3;
-                cof[r][col] = e(r1, c1) * e(r2, c2) - e(r1, c2) * e(r2, c1);
-            }
-        const double det = e(0, 0) * cof[0][0] + e(0, 1) * cof[0][1] + e(0, 2) * cof[0][2];
-        for (int r = 0; r < 3; ++r)
-            for (int col = 0; col < 3; ++col) mv.inv[r][col] = cof[col][r] / det;
-        mv.translation = {e(0, 3), e(1, 3), e(2, 3)};
-        return mv;
-    }
-    /// Object position (float) whose eye position is `eye`.
-    std::array<float, 4> objectPosition(const RefVec3& eye) const {
-        const RefVec3 d = sub(eye, translation);
-        std::array<float, 4> o{0, 0, 0, 1};
-        for (int r = 0; r < 3; ++r) o[std::size_t(r)] = float(inv[r][0] * d[0] + inv[r][1] * d[1] + inv[r][2] * d[2]);
-        return o;
-    }
-    /// Object normal whose eye normal (M⁻ᵀ·n) points along `eyeNormal`: n = Mᵀ·eyeNormal.
-    RefVec3 objectNormal(const RefVec3& eyeNormal) const {
-        RefVec3 n{};
-        for (int c = 0; c < 3; ++c)
-            for (int r = 0; r < 3; ++r)
-                n[std::size_t(c)] += double(m[std::size_t(4 * c + r)]) * eyeNormal[std::size_t(r)];
-        return n;
-    }
-};
+/// What this test draws differently from LightingReferenceTest: spot cut-offs
+/// below 88° (never near 90°, where cos(cut-off) ≈ 0 puts every vertex behind
+/// the light on the cone's edge; see the header) and all seven attenuation
+/// patterns, (k0, k1, 0) included.
+constexpr tessera::test::RandomLightLimits LIGHT_LIMITS = {88.0, 7};
 
 // ---------------------------------------------------------------------------
 // Scenes: one lighting state and SAMPLES vertices.
 
 enum class Mode { Points, FlatTriangles };
-enum class LightKind { Directional, Point, Spot };
 
 /// How normals reach the lighting equation.
 enum class NormalMode {
@@ -260,7 +177,7 @@ struct Scene {
     int quirkLights = 0;   ///< lights whose specular colour is black for mesaShininessZeroQuirk
 
     RefVec3 litEye(int px, int py, double z) const {
-        return frustum.eyeAt(px + 0.5, mode == Mode::Points ? py + 0.5 : py + 0.15, z);
+        return frustum.eyeAt(px + 0.5, mode == Mode::Points ? py + 0.5 : py + 0.15, z, W, H);
     }
 
     void buildStreams() {
@@ -282,91 +199,6 @@ struct Scene {
         cmd.primitive = mode == Mode::Points ? rast::Primitive::Points : rast::Primitive::Triangles;
     }
 };
-
-/// Attenuation (k0, k1, k2) patterns, zero terms included, never all zero.
-void randomAttenuation(Rng& rng, rast::LightParams& L) {
-    const float k0 = float(rng.uni(0.3, 1.5)), k1 = float(rng.uni(0.02, 0.4)), k2 = float(rng.uni(0.002, 0.05));
-    const float patterns[7][3] = {{1, 0, 0},  {k0, k1, k2}, {0, k1, 0}, {0, 0, k2},
-                                  {0, k1, k2}, {k0, 0, k2}, {k0, k1, 0}};
-    const auto& p = patterns[rng.pick(7)];
-    L.constantAttenuation = p[0];
-    L.linearAttenuation = p[1];
-    L.quadraticAttenuation = p[2];
-}
-
-/// A light of `kind` around the sample volume (eye z in [−12, −2]); colours
-/// scaled by `strength` so that a few lights rarely saturate.
-rast::LightParams randomLight(Rng& rng, LightKind kind, double strength) {
-    rast::LightParams L;
-    L.ambient = rng.color(0, 0.15 * strength);
-    L.diffuse = rng.color(0.2 * strength, strength);
-    L.specular = rng.color(0.2 * strength, strength);
-    if (kind == LightKind::Directional) {
-        RefVec3 d = rng.direction();
-        d[2] = std::abs(d[2]) + 0.1;          // mostly from the viewer's side
-        d = mul(unit(d), rng.uni(0.3, 3.0)); // not unit: GL normalises the direction
-        L.position = {float(d[0]), float(d[1]), float(d[2]), 0.0f};
-        return L;
-    }
-    const RefVec3 p = {rng.uni(-4, 4), rng.uni(-4, 4), rng.uni(-13, 1)};
-    const double w = std::array<double, 4>{1, 1, 2, 0.5}[std::size_t(rng.pick(4))]; // homogeneous positions
-    L.position = {float(p[0] * w), float(p[1] * w), float(p[2] * w), float(w)};
-    randomAttenuation(rng, L);
-    if (kind == LightKind::Spot) {
-        const RefVec3 target = {rng.uni(-2, 2), rng.uni(-2, 2), rng.uni(-10, -3)};
-        const RefVec3 d = mul(unit(add(unit(sub(target, p)), mul(rng.direction(), 0.2))), rng.uni(0.5, 2.0));
-        L.spotDirection = {float(d[0]), float(d[1]), float(d[2])};
-        L.spotCutoff = float(rng.uni(5, 88)); // never 90° exactly (nor 180 − ε)
-        switch (rng.pick(4)) {
-        case 0: L.spotExponent = 0; break;
-        case 1: L.spotExponent = 1; break;
-        case 2: L.spotExponent = float(rng.uni(0, 10)); break;
-        default: L.spotExponent = float(rng.uni(0, 128)); break;
-        }
-    }
-    return L;
-}
-
-float randomShininess(Rng& rng) {
-    switch (rng.pick(5)) {
-    case 0: return 0.0f;
-    case 1: return 1.0f;
-    case 2: return 5.0f;
-    case 3: return 128.0f;
-    default: return float(rng.uni(0, 128));
-    }
-}
-
-/// VP of §2.12.1, from V towards light L (unit), and the distance (0: directional).
-RefVec3 towardsLight(const rast::LightParams& L, const RefVec3& V, double* distance = nullptr) {
-    if (L.position[3] == 0.0f) {
-        if (distance) *distance = 0;
-        return unit({L.position[0], L.position[1], L.position[2]});
-    }
-    const double w = L.position[3];
-    const RefVec3 d = sub({L.position[0] / w, L.position[1] / w, L.position[2] / w}, V);
-    if (distance) *distance = length(d);
-    return unit(d);
-}
-
-RefVec3 halfVector(const rast::PipelineState& st, const RefVec3& vp, const RefVec3& V) {
-    const RefVec3 toEye = st.localViewer ? unit(mul(V, -1.0)) : RefVec3{0, 0, 1};
-    return add(vp, toEye);
-}
-
-/// A normal for a sample at V: a third random, a third facing a light, a third
-/// near a light's half vector (so that high shininess shows).
-RefVec3 randomNormal(Rng& rng, const Scene& scene, const RefVec3& V) {
-    const rast::PipelineState& st = scene.cmd.state;
-    const int kind = st.lightCount > 0 ? rng.pick(3) : 0;
-    if (kind == 0) return rng.direction();
-    const rast::LightParams& L = scene.cmd.uniforms.lights[std::size_t(rng.pick(st.lightCount))];
-    const RefVec3 vp = towardsLight(L, V);
-    if (kind == 1) return unit(add(vp, mul(rng.direction(), 0.6)));
-    RefVec3 h = halfVector(st, vp, V);
-    if (dot(h, h) < 1e-6) h = vp;
-    return unit(add(unit(h), mul(rng.direction(), rng.uni(0, 0.15))));
-}
 
 /// The normal the equation uses for `s` (rescaled, normalized, negated for a
 /// back face under two-sided lighting), from the float inputs.
@@ -409,16 +241,6 @@ bool clearOfEdges(const Scene& scene, const Sample& s) {
         if (L.spotCutoff != 180.0f && std::abs(insideCone(L, V)) < MARGIN) return false;
     }
     return true;
-}
-
-/// `count` distinct pixels in random order.
-std::vector<std::pair<int, int>> randomPixels(Rng& rng, int count) {
-    std::vector<std::pair<int, int>> all;
-    for (int y = 0; y < H; ++y)
-        for (int x = 0; x < W; ++x) all.emplace_back(x, y);
-    for (std::size_t i = all.size() - 1; i > 0; --i) std::swap(all[i], all[std::size_t(rng.pick(int(i + 1)))]);
-    all.resize(std::size_t(std::min<int>(count, int(all.size()))));
-    return all;
 }
 
 ModelView randomModelView(Rng& rng, NormalMode mode) {
@@ -493,15 +315,10 @@ Scene makeScene(std::uint32_t seed) {
                        scene.normalMode == NormalMode::RescaleNonUniform || scene.normalMode == NormalMode::Both;
 
     u.projection = scene.frustum.matrix();
-    u.material.ambient = rng.color(0, 1, 1);
-    u.material.diffuse = rng.color(0, 1, rng.uni());
-    u.material.specular = rng.color(0, 1, 1);
-    u.material.emission = rng.color(0, 0.15, 1);
-    u.material.shininess = randomShininess(rng);
-    u.lightModelAmbient = rng.color(0, 0.2, 1);
+    randomMaterial(rng, u);
     const double strength = 1.3 / std::sqrt(double(std::max(st.lightCount, 1)));
     for (int i = 0; i < st.lightCount; ++i)
-        u.lights[std::size_t(i)] = randomLight(rng, LightKind(rng.pick(3)), strength);
+        u.lights[std::size_t(i)] = randomLight(rng, LightKind(rng.pick(3)), strength, LIGHT_LIMITS);
     if (u.material.shininess == 0.0f) // no random numbers consumed: the scene is otherwise the same
         for (int i = 0; i < st.lightCount; ++i)
             if (rast::LightParams& L = u.lights[std::size_t(i)]; mesaShininessZeroQuirk(L)) {
@@ -511,7 +328,7 @@ Scene makeScene(std::uint32_t seed) {
     scene.mv = randomModelView(rng, scene.normalMode);
     u.modelView = scene.mv.m;
 
-    for (const auto& [px, py] : randomPixels(rng, SAMPLES)) {
+    for (const auto& [px, py] : randomPixels(rng, W, H, SAMPLES)) {
         for (int attempt = 0;; ++attempt) {
             Sample s;
             s.px = px;
@@ -546,15 +363,15 @@ Scene makeScene(std::uint32_t seed) {
             if (scene.mode == Mode::FlatTriangles) {
                 // Window corners (y down): bottom-left, bottom-right, then the lit
                 // top one: counter-clockwise in GL (front); swapped for a back face.
-                RefVec3 a = scene.frustum.eyeAt(px + 0.1, py + 0.85, z);
-                RefVec3 b = scene.frustum.eyeAt(px + 0.9, py + 0.85, z);
+                RefVec3 a = scene.frustum.eyeAt(px + 0.1, py + 0.85, z, W, H);
+                RefVec3 b = scene.frustum.eyeAt(px + 0.9, py + 0.85, z, W, H);
                 if (s.back) std::swap(a, b);
                 s.position[0] = scene.mv.objectPosition(a);
                 s.position[1] = scene.mv.objectPosition(b);
             }
             // The normal the equation should see; a back face under two-sided
             // lighting is lit with −n, so its object normal is the opposite.
-            RefVec3 eyeNormal = randomNormal(rng, scene, V);
+            RefVec3 eyeNormal = randomNormal(rng, scene.cmd, V);
             if (special == 0) { // n̂·VP = ±(2–10)·MARGIN for one light
                 const RefVec3 vp = towardsLight(u.lights[std::size_t(rng.pick(st.lightCount))], V);
                 const RefVec3 r = rng.direction();
@@ -859,7 +676,7 @@ TEST_CASE("Mesa: the lighting quirk worked around is where mesaShininessZeroQuir
     const std::string driver = mesa.driver();
     rast::Rasterizer ours(rast::RasterizerOptions{0});
     const Frustum frustum;
-    const RefVec3 V = frustum.eyeAt(8.5, 8.5, -5.0);
+    const RefVec3 V = frustum.eyeAt(8.5, 8.5, -5.0, W, H);
     const RefVec3 P = {1.0, 2.0, -3.0};
     const RefVec3 vp = unit(sub(P, V));
     RefVec3 t = {vp[1], -vp[0], 0.0}; // perpendicular to VP

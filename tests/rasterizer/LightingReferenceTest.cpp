@@ -22,6 +22,7 @@
 // Public rasterizer API only.
 #include "TestHelpers.h"
 #include "support/LightingReference.h"
+#include "support/RandomLighting.h"
 
 #include <catch2/catch.hpp>
 
@@ -29,13 +30,27 @@
 #include <cmath>
 #include <cstdint>
 #include <numbers>
-#include <random>
 #include <sstream>
 #include <string>
 #include <vector>
 
 using namespace tessera::rast;
 using namespace tessera::rast::test;
+using tessera::test::add;
+using tessera::test::dot;
+using tessera::test::Frustum;
+using tessera::test::LightKind;
+using tessera::test::lightPoint;
+using tessera::test::ModelView;
+using tessera::test::mul;
+using tessera::test::randomLight;
+using tessera::test::randomMaterial;
+using tessera::test::randomNormal;
+using tessera::test::randomPixels;
+using tessera::test::Rng;
+using tessera::test::sub;
+using tessera::test::towardsLight;
+using tessera::test::unit;
 using tessera::test::referenceEyeNormal;
 using tessera::test::referenceEyePosition;
 using tessera::test::referenceLighting;
@@ -43,113 +58,6 @@ using tessera::test::RefVec3;
 using tessera::test::RefVec4;
 
 namespace {
-
-// ---------------------------------------------------------------------------
-// Small double vector helpers (test-side geometry, not the equation).
-
-RefVec3 add(const RefVec3& a, const RefVec3& b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
-RefVec3 sub(const RefVec3& a, const RefVec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-RefVec3 mul(const RefVec3& a, double s) { return {a[0] * s, a[1] * s, a[2] * s}; }
-double dot(const RefVec3& a, const RefVec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-RefVec3 unit(const RefVec3& v) { return mul(v, 1.0 / std::sqrt(dot(v, v))); }
-
-/// Deterministic random numbers from mt19937's standardised output (the
-/// <random> distributions differ between standard libraries).
-struct Rng {
-    std::mt19937 g;
-    explicit Rng(std::uint32_t seed) : g(seed) {}
-    double uni() { return double(g()) / 4294967296.0; }
-    double uni(double a, double b) { return a + (b - a) * uni(); }
-    int pick(int n) { return int(uni() * n); }
-    bool coin(double p = 0.5) { return uni() < p; }
-    RefVec3 direction() {
-        for (;;) {
-            const RefVec3 v = {uni(-1, 1), uni(-1, 1), uni(-1, 1)};
-            const double l2 = dot(v, v);
-            if (l2 > 0.01 && l2 <= 1.0) return unit(v);
-        }
-    }
-    Vec4 color(double lo, double hi, double alpha = 1.0) {
-        return {float(uni(lo, hi)), float(uni(lo, hi)), float(uni(lo, hi)), float(alpha)};
-    }
-};
-
-// ---------------------------------------------------------------------------
-// Projection, model-view and placing samples at pixel centres.
-
-/// glFrustum(−r, r, −t, t, n, f), written out from the GL definition.
-struct Frustum {
-    double n = 0.5, f = 60.0, r = 0.3, t = 0.3;
-    Mat4 matrix() const {
-        Mat4 m{};
-        m[0] = float(n / r);
-        m[5] = float(n / t);
-        m[10] = float(-(f + n) / (f - n));
-        m[11] = -1.0f;
-        m[14] = float(-2.0 * f * n / (f - n));
-        return m;
-    }
-    /// The eye-space point at depth z (< 0) on the ray through window point (wx, wy).
-    RefVec3 eyeAt(double wx, double wy, double z, int width, int height) const {
-        const double ndcX = 2.0 * wx / width - 1.0, ndcY = 1.0 - 2.0 * wy / height;
-        return {ndcX * -z * r / n, ndcY * -z * t / n, z};
-    }
-    /// The view ray's direction (unnormalised, z = −1) through window point (wx, wy).
-    RefVec3 ray(double wx, double wy, int width, int height) const { return eyeAt(wx, wy, -1.0, width, height); }
-};
-
-/// An affine model-view (float, as drawn) and the double inverse of that float
-/// matrix, used only to place object positions; the reference recomputes eye
-/// positions and normals from the float inputs.
-struct ModelView {
-    Mat4 m = IDENTITY;
-    double inv[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
-    RefVec3 translation{0, 0, 0};
-
-    /// M = T·R·S: rotation by `angle` about `axis`, scale (sx, sy, sz), then translation.
-    static ModelView make(const RefVec3& axis, double angle, const RefVec3& scale, const RefVec3& translation) {
-        const RefVec3 a = unit(axis);
-        const double c = std::cos(angle), s = std::sin(angle), t = 1 - c;
-        const double R[3][3] = {{t * a[0] * a[0] + c, t * a[0] * a[1] - s * a[2], t * a[0] * a[2] + s * a[1]},
-                                {t * a[0] * a[1] + s * a[2], t * a[1] * a[1] + c, t * a[1] * a[2] - s * a[0]},
-                                {t * a[0] * a[2] - s * a[1], t * a[1] * a[2] + s * a[0], t * a[2] * a[2] + c}};
-        ModelView mv;
-        for (int r = 0; r < 3; ++r)
-            for (int col = 0; col < 3; ++col) mv.m[std::size_t(4 * col + r)] = float(R[r][col] * scale[std::size_t(col)]);
-        for (int r = 0; r < 3; ++r) mv.m[std::size_t(12 + r)] = float(translation[std::size_t(r)]);
-        mv.m[3] = mv.m[7] = mv.m[11] = 0.0f;
-        mv.m[15] = 1.0f;
-        mv.setInverse();
-        return mv;
-    }
-    void setInverse() {
-        auto a = [&](int r, int c) { return double(m[std::size_t(4 * c + r)]); };
-        double cof[3][3];
-        for (int r = 0; r < 3; ++r)
-            for (int c = 0; c < 3; ++c) {
-                const int r1 = (r + 1) % 3, r2 = (r + 2) % 3, c1 = (c + 1) % 3, c2 = (c + 2) % 3;
-                cof[r][c] = a(r1, c1) * a(r2, c2) - a(r1, c2) * a(r2, c1);
-            }
-        const double det = a(0, 0) * cof[0][0] + a(0, 1) * cof[0][1] + a(0, 2) * cof[0][2];
-        for (int r = 0; r < 3; ++r)
-            for (int c = 0; c < 3; ++c) inv[r][c] = cof[c][r] / det;
-        translation = {a(0, 3), a(1, 3), a(2, 3)};
-    }
-    /// Object position (float) whose eye position is `eye`.
-    std::array<float, 4> objectPosition(const RefVec3& eye) const {
-        const RefVec3 d = sub(eye, translation);
-        std::array<float, 4> o{0, 0, 0, 1};
-        for (int r = 0; r < 3; ++r) o[std::size_t(r)] = float(inv[r][0] * d[0] + inv[r][1] * d[1] + inv[r][2] * d[2]);
-        return o;
-    }
-    /// Object normal whose eye normal (M⁻ᵀ·n) points along `eyeNormal`: n = Mᵀ·eyeNormal.
-    RefVec3 objectNormal(const RefVec3& eyeNormal) const {
-        RefVec3 n{};
-        for (int c = 0; c < 3; ++c)
-            for (int r = 0; r < 3; ++r) n[std::size_t(c)] += double(m[std::size_t(4 * c + r)]) * eyeNormal[std::size_t(r)];
-        return n;
-    }
-};
 
 // ---------------------------------------------------------------------------
 // Samples, rendering and comparison.
@@ -306,99 +214,7 @@ double lsbDifference(const RefVec4& a, const RefVec4& b) {
 }
 
 // ---------------------------------------------------------------------------
-// Random lights and materials.
-
-enum class LightKind { Directional, Point, Spot };
-
-/// Attenuation (k0, k1, k2) patterns, zero terms included; all give a positive
-/// denominator at every distance > 0.
-void randomAttenuation(Rng& rng, LightParams& L) {
-    const double k0 = rng.uni(0.3, 1.5), k1 = rng.uni(0.02, 0.4), k2 = rng.uni(0.002, 0.05);
-    switch (rng.pick(6)) {
-    case 0: L.constantAttenuation = 1; L.linearAttenuation = 0; L.quadraticAttenuation = 0; break;
-    case 1: L.constantAttenuation = float(k0); L.linearAttenuation = float(k1); L.quadraticAttenuation = float(k2); break;
-    case 2: L.constantAttenuation = 0; L.linearAttenuation = float(k1); L.quadraticAttenuation = 0; break;
-    case 3: L.constantAttenuation = 0; L.linearAttenuation = 0; L.quadraticAttenuation = float(k2); break;
-    case 4: L.constantAttenuation = 0; L.linearAttenuation = float(k1); L.quadraticAttenuation = float(k2); break;
-    default: L.constantAttenuation = float(k0); L.linearAttenuation = 0; L.quadraticAttenuation = float(k2); break;
-    }
-}
-
-/// A light of `kind` around the sample volume (eye z in [−12, −2]); colours
-/// scaled by `strength` so that a few lights rarely saturate.
-LightParams randomLight(Rng& rng, LightKind kind, double strength) {
-    LightParams L;
-    L.ambient = rng.color(0, 0.15 * strength);
-    L.diffuse = rng.color(0.2 * strength, strength);
-    L.specular = rng.color(0.2 * strength, strength);
-    if (kind == LightKind::Directional) {
-        RefVec3 d = rng.direction();
-        d[2] = std::abs(d[2]) + 0.1; // mostly from the viewer's side
-        d = mul(unit(d), rng.uni(0.3, 3.0)); // not unit: the direction is normalised
-        L.position = {float(d[0]), float(d[1]), float(d[2]), 0.0f};
-        return L;
-    }
-    const RefVec3 p = {rng.uni(-4, 4), rng.uni(-4, 4), rng.uni(-13, 1)};
-    const double w = std::array<double, 4>{1, 1, 2, 0.5}[std::size_t(rng.pick(4))]; // homogeneous positions
-    L.position = {float(p[0] * w), float(p[1] * w), float(p[2] * w), float(w)};
-    randomAttenuation(rng, L);
-    if (kind == LightKind::Spot) {
-        const RefVec3 target = {rng.uni(-2, 2), rng.uni(-2, 2), rng.uni(-10, -3)};
-        const RefVec3 d = mul(unit(add(unit(sub(target, p)), mul(rng.direction(), 0.2))), rng.uni(0.5, 2.0));
-        L.spotDirection = {float(d[0]), float(d[1]), float(d[2])};
-        L.spotCutoff = float(rng.uni(5, 90));
-        switch (rng.pick(4)) {
-        case 0: L.spotExponent = 0; break;
-        case 1: L.spotExponent = 1; break;
-        case 2: L.spotExponent = float(rng.uni(0, 10)); break;
-        default: L.spotExponent = float(rng.uni(0, 128)); break;
-        }
-    }
-    return L;
-}
-
-float randomShininess(Rng& rng) {
-    switch (rng.pick(5)) {
-    case 0: return 0.0f;
-    case 1: return 1.0f;
-    case 2: return 5.0f;
-    case 3: return 128.0f;
-    default: return float(rng.uni(0, 128));
-    }
-}
-
-void randomMaterial(Rng& rng, Uniforms& u) {
-    u.material.ambient = rng.color(0, 1, 1);
-    u.material.diffuse = rng.color(0, 1, rng.uni());
-    u.material.specular = rng.color(0, 1, 1);
-    u.material.emission = rng.color(0, 0.15, 1);
-    u.material.shininess = randomShininess(rng);
-    u.lightModelAmbient = rng.color(0, 0.2, 1);
-}
-
-/// The eye-space position of light i as a point (positional lights only).
-RefVec3 lightPoint(const LightParams& L) {
-    return {L.position[0] / L.position[3], L.position[1] / L.position[3], L.position[2] / L.position[3]};
-}
-/// VP: from the eye-space point V towards light L (unit).
-RefVec3 towardsLight(const LightParams& L, const RefVec3& V) {
-    if (L.position[3] == 0.0f) return unit({L.position[0], L.position[1], L.position[2]});
-    return unit(sub(lightPoint(L), V));
-}
-
-/// A normal for a sample at V: a third random, a third facing a light, a
-/// third near a light's half vector (so that high shininess shows).
-RefVec3 randomNormal(Rng& rng, const Scene& scene, const RefVec3& V) {
-    const int kind = scene.cmd.state.lightCount > 0 ? rng.pick(3) : 0;
-    if (kind == 0) return rng.direction();
-    const LightParams& L = scene.cmd.uniforms.lights[std::size_t(rng.pick(scene.cmd.state.lightCount))];
-    const RefVec3 vp = towardsLight(L, V);
-    if (kind == 1) return unit(add(vp, mul(rng.direction(), 0.6)));
-    const RefVec3 toEye = scene.cmd.state.localViewer ? unit(mul(V, -1.0)) : RefVec3{0, 0, 1};
-    RefVec3 h = add(vp, toEye);
-    if (dot(h, h) < 1e-6) h = vp;
-    return unit(add(unit(h), mul(rng.direction(), rng.uni(0, 0.15))));
-}
+// Random scenes (lights, materials, normals and pixels: support/RandomLighting.h).
 
 /// A random model-view: identity, rigid, or (only with GL_NORMALIZE) scaling.
 ModelView randomModelView(Rng& rng, bool allowScale) {
@@ -413,16 +229,6 @@ ModelView randomModelView(Rng& rng, bool allowScale) {
     }
     return ModelView::make(rng.direction(), rng.uni(0, 2 * std::numbers::pi), scale,
                            {rng.uni(-2, 2), rng.uni(-2, 2), rng.uni(-2, 2)});
-}
-
-/// `count` distinct pixels in random order.
-std::vector<std::pair<int, int>> randomPixels(Rng& rng, int width, int height, int count) {
-    std::vector<std::pair<int, int>> all;
-    for (int y = 0; y < height; ++y)
-        for (int x = 0; x < width; ++x) all.emplace_back(x, y);
-    for (std::size_t i = all.size() - 1; i > 0; --i) std::swap(all[i], all[std::size_t(rng.pick(int(i + 1)))]);
-    all.resize(std::size_t(std::min<int>(count, int(all.size()))));
-    return all;
 }
 
 /// A random scene: lights of random kinds, material, flags, model-view and
@@ -447,7 +253,7 @@ Scene randomScene(Rng& rng, Mode mode, int lightCount, int count, bool twoSided 
         const RefVec3 V = scene.litEye(px, py, z);
         // Without GL_NORMALIZE the object normals are unit and the model-view rigid.
         const double len = st.normalize ? rng.uni(0.2, 5.0) : 1.0;
-        scene.add(px, py, z, randomNormal(rng, scene, V), len, rng.color(0, 1, rng.uni()),
+        scene.add(px, py, z, randomNormal(rng, scene.cmd, V), len, rng.color(0, 1, rng.uni()),
                   mode == Mode::FlatTriangles && rng.coin());
     }
     return scene;
@@ -546,7 +352,7 @@ TEST_CASE("Lighting reference: eight lights at once, one of each kind and attenu
         u.lights[7].spotExponent = 3;
         for (const auto& [px, py] : randomPixels(rng, scene.width, scene.height, 64)) {
             const double z = rng.uni(-12, -2);
-            scene.add(px, py, z, randomNormal(rng, scene, scene.litEye(px, py, z)), rng.uni(0.5, 2),
+            scene.add(px, py, z, randomNormal(rng, scene.cmd, scene.litEye(px, py, z)), rng.uni(0.5, 2),
                       rng.color(0, 1, rng.uni()));
         }
         INFO("scene " << s);
@@ -699,7 +505,7 @@ TEST_CASE("Lighting reference: specular with shininess 0, 1, 5 and 128, infinite
                         break;
                     }
                     case 1: n = unit(add(vp, mul(rng.direction(), 0.8))); break;
-                    default: n = randomNormal(rng, scene, V); break;
+                    default: n = randomNormal(rng, scene.cmd, V); break;
                     }
                     scene.add(px, py, z, n, 1.0, rng.color(0, 1));
                     Scene dull = scene;
@@ -756,7 +562,7 @@ TEST_CASE("Lighting reference: GL_NORMALIZE with non-unit normals and a scaling 
         scene.setModelView(ModelView::make(rng.direction(), rng.uni(0, 6.28), scale, {0.5, -0.3, 0.2}));
         for (const auto& [px, py] : randomPixels(rng, scene.width, scene.height, 64)) {
             const double z = rng.uni(-12, -2);
-            scene.add(px, py, z, randomNormal(rng, scene, scene.litEye(px, py, z)), rng.uni(0.1, 10.0),
+            scene.add(px, py, z, randomNormal(rng, scene.cmd, scene.litEye(px, py, z)), rng.uni(0.1, 10.0),
                       rng.color(0, 1, rng.uni()));
         }
         INFO("scene " << s);
@@ -799,7 +605,7 @@ TEST_CASE("Lighting reference: GL_RESCALE_NORMAL with a uniformly scaled model-v
         unscaled.cmd.state.normalize = true;
         for (const auto& [px, py] : randomPixels(rng, scene.width, scene.height, 48)) {
             const double z = rng.uni(-12, -2);
-            const RefVec3 n = randomNormal(rng, scene, scene.litEye(px, py, z));
+            const RefVec3 n = randomNormal(rng, scene.cmd, scene.litEye(px, py, z));
             const Vec4 color = rng.color(0, 1, rng.uni());
             scene.add(px, py, z, n, normalizeToo ? rng.uni(0.2, 5) : 1.0, color);
             unscaled.add(px, py, z, n, 1.0, color);
