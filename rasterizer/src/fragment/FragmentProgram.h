@@ -4,7 +4,7 @@
 // Every program is an instance of one template, rasterizeWith<Spec>: the Spec
 // answers each of the key's questions ("is there a depth test?", "which colour
 // format?"). The generic Spec reads the answers from the draw's key at run time
-// and so covers every state; a fast Spec (FastPrograms.h) answers with
+// and so covers every state; a fast Spec (programs/FastSpec.h) answers with
 // constants, so the compiler drops the stages the state does not call for and
 // the branches of those it does. Both run the same statements on the same
 // values, so a fast instance is bit-identical to the generic path by
@@ -12,12 +12,10 @@
 //
 // Stages, in GLES 1.1 order (§3.7–§4.1): interpolation (perspective-correct
 // varyings, screen-linear depth) → [per-pixel lighting] → texture environment
-// per unit (TexEnv.h) →
-// fog (Fog.h) → [scissor: already in the coverage mask] → multisample
-// coverage operations → alpha test →
-// stencil test → depth test and write → blending (Blend.h) → dithering and
-// conversion to the colour format (format/ColorPixel.h) → logic op → colour
-// write mask → store.
+// per unit (TexEnv.h) → fog (Fog.h) → [scissor: already in the coverage mask]
+// → multisample coverage operations → alpha test → stencil test → depth test
+// and write → blending (Blend.h) → dithering and conversion to the colour
+// format (format/ColorPixel.h) → logic op → colour write mask → store.
 #pragma once
 
 #include "fragment/FragmentKey.h"
