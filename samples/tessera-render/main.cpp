@@ -2,7 +2,7 @@
 //
 //     tessera-render SCENE.gltf|SCENE.glb -o OUT.png [--size WxH] [--threads N]
 //                    [--camera INDEX|NAME] [--repeat N] [--per-pixel-lighting]
-//                    [--fog-distance z|radial] [--per-vertex-fog]
+//                    [--fog-distance z|radial] [--per-vertex-fog] [--stats]
 //
 // Exit status: 0 on success; 2 for bad input (a file the importer refuses, or a
 // bad command line) with one line on stderr naming the file, the JSON path and
@@ -11,6 +11,8 @@
 #include <loaders/ImageIO.h>
 
 #include <engine/Graphics3D.h>
+
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <charconv>
@@ -27,7 +29,7 @@ namespace {
 constexpr const char* USAGE =
     "usage: tessera-render SCENE.gltf|SCENE.glb -o OUT.png [--size WxH] [--threads N]\n"
     "                      [--camera INDEX|NAME] [--repeat N] [--per-pixel-lighting]\n"
-    "                      [--fog-distance z|radial] [--per-vertex-fog]\n"
+    "                      [--fog-distance z|radial] [--per-vertex-fog] [--stats]\n"
     "  -o, --output FILE   image to write (format from the extension: .png, .exr, .tif, ...)\n"
     "  --size WxH          image size in pixels (default 512x512)\n"
     "  --threads N         rendering threads (default: every hardware thread; 0 = calling thread)\n"
@@ -36,6 +38,8 @@ constexpr const char* USAGE =
     "  --per-pixel-lighting  the lighting equation per fragment (quality option)\n"
     "  --fog-distance z|radial  fog from |z_eye| (default) or the distance to the camera\n"
     "  --per-vertex-fog    fog factor per vertex, interpolated (fast option)\n"
+    "  --stats             print the last frame's counters as JSON on stdout (draws, triangles,\n"
+    "                      fragments, each fragment program's stages and fragments, the planes)\n"
     "  -h, --help          print this help\n";
 
 struct UsageError {
@@ -49,6 +53,7 @@ struct Options {
     std::optional<std::string> camera;
     int repeat = 0;
     tessera::RenderQuality quality;
+    bool stats = false;
 };
 
 bool parseInt(const std::string& s, int& out) {
@@ -86,6 +91,8 @@ Options parseArguments(int argc, char** argv, bool& help) {
             o.camera = value(i, a);
         } else if (a == "--per-pixel-lighting") {
             o.quality.perPixelLighting = true;
+        } else if (a == "--stats") {
+            o.stats = true;
         } else if (a == "--per-vertex-fog") {
             o.quality.perVertexFog = true;
         } else if (a == "--fog-distance") {
@@ -121,6 +128,22 @@ tessera::Camera* pickCamera(const tessera::loaders::ImportResult& scene, const s
     for (tessera::Camera* c : scene.cameras)
         if (c->getName() == which) return c;
     throw UsageError{"--camera '" + which + "': no camera of that name"};
+}
+
+/// The frame's counters as JSON (one object, keys in a fixed order).
+void printStats(const tessera::RenderStats& s) {
+    nlohmann::ordered_json j;
+    j["draws"] = s.drawCalls;
+    j["triangles"] = {{"submitted", s.trianglesSubmitted}, {"culled", s.trianglesCulled},
+                      {"clipped", s.trianglesClipped}};
+    j["fragments"] = {{"shaded", s.fragmentsShaded}, {"written", s.fragmentsWritten}};
+    j["programs"] = nlohmann::ordered_json::array();
+    for (const auto& p : s.programs)
+        j["programs"].push_back(
+            {{"instance", p.instance}, {"stages", p.stages}, {"draws", p.draws}, {"fragments", p.fragments}});
+    j["planes"] = nlohmann::ordered_json::array();
+    for (const auto& p : s.planes) j["planes"].push_back({{"name", p.name}, {"format", p.format}, {"bytes", p.bytes}});
+    std::printf("%s\n", j.dump(2).c_str());
 }
 
 int run(int argc, char** argv) {
@@ -163,6 +186,7 @@ int run(int argc, char** argv) {
     }
     g3d.releaseTarget();
     tessera::loaders::writeImage(target, o.output);
+    if (o.stats) printStats(g3d.getStats());
     if (o.repeat > 0) {
         std::sort(times.begin(), times.end());
         const double median = times.size() % 2 ? times[times.size() / 2]

@@ -3,6 +3,8 @@
 
 #include <loaders/ImageIO.h>
 
+#include <nlohmann/json.hpp>
+
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -16,6 +18,7 @@ namespace {
 struct Run {
     int status;
     std::string err;
+    std::string out;
 };
 
 std::string quote(const std::string& s) {
@@ -28,16 +31,22 @@ Run run(const std::string& args) {
     std::filesystem::create_directories(TESSERA_LOADERS_TEST_OUTPUT);
     // One stderr file per run: ctest runs the test cases in parallel processes.
     static int counter = 0;
-    const auto errFile = std::filesystem::path(TESSERA_LOADERS_TEST_OUTPUT) /
-                         ("cli_stderr_" + std::to_string(getpid()) + "_" + std::to_string(counter++) + ".txt");
-    const std::string cmd = quote(TESSERA_RENDER_EXE) + " " + args + " >/dev/null 2>" + quote(errFile.string());
+    const std::string stem = std::to_string(getpid()) + "_" + std::to_string(counter++) + ".txt";
+    const auto errFile = std::filesystem::path(TESSERA_LOADERS_TEST_OUTPUT) / ("cli_stderr_" + stem);
+    const auto outFile = std::filesystem::path(TESSERA_LOADERS_TEST_OUTPUT) / ("cli_stdout_" + stem);
+    const std::string cmd = quote(TESSERA_RENDER_EXE) + " " + args + " >" + quote(outFile.string()) + " 2>" +
+                            quote(errFile.string());
     const int raw = std::system(cmd.c_str());
-    std::ifstream in(errFile);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    in.close();
-    std::filesystem::remove(errFile);
-    return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, ss.str()};
+    auto slurp = [](const std::filesystem::path& f) {
+        std::ifstream in(f);
+        std::stringstream ss;
+        ss << in.rdbuf();
+        in.close();
+        std::filesystem::remove(f);
+        return ss.str();
+    };
+    const std::string err = slurp(errFile);
+    return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, err, slurp(outFile)};
 }
 
 int lines(const std::string& s) {
@@ -111,4 +120,28 @@ TEST_CASE("Cli: --repeat prints the median and a write failure exits 1", "[loade
     const Run r = run(good + " -o /nonexistent-dir/out.png --size 16x16");
     CHECK(r.status == 1);
     CHECK(lines(r.err) == 1);
+}
+
+TEST_CASE("Cli: --stats prints the frame's counters, programs and planes as JSON", "[loaders][cli]") {
+    // A plain vertex-coloured triangle: one program, no fog, stencil, blending or
+    // texturing stage; its fragments are the frame's; colour and depth planes only.
+    const std::string good = quote(data("triangle.gltf").string());
+    const auto out = std::filesystem::path(TESSERA_LOADERS_TEST_OUTPUT) / "cli_stats.png";
+    const Run r = run(good + " -o " + quote(out.string()) + " --size 32x32 --threads 0 --stats");
+    REQUIRE(r.status == 0);
+    const nlohmann::json j = nlohmann::json::parse(r.out);
+    CHECK(j["draws"] == 1);
+    REQUIRE(j["programs"].size() == 1);
+    const std::string stages = j["programs"][0]["stages"];
+    for (const char* absent : {"fog", "stencil", "blend", "texture", "logicop", "dither", "alphatest"}) {
+        INFO(stages);
+        CHECK(stages.find(absent) == std::string::npos);
+    }
+    CHECK(stages.find("colorwrite:rgba8") != std::string::npos);
+    CHECK(j["programs"][0]["fragments"] == j["fragments"]["shaded"]);
+    CHECK(j["fragments"]["shaded"].get<int>() > 0);
+    REQUIRE(j["planes"].size() == 2);
+    CHECK(j["planes"][0]["name"] == "color");
+    CHECK(j["planes"][0]["bytes"] == 32 * 32 * 4);
+    CHECK(j["planes"][1]["name"] == "depth");
 }

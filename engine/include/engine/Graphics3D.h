@@ -18,6 +18,8 @@
 
 #include <cstdint>
 #include <memory>
+#include <string>
+#include <vector>
 
 namespace tessera {
 
@@ -29,6 +31,20 @@ struct RenderStats {
     std::uint64_t trianglesClipped = 0;
     std::uint64_t fragmentsShaded = 0;
     std::uint64_t fragmentsWritten = 0;
+    /// One fragment program of the frame: the template instance that ran it, the
+    /// stages it runs (e.g. "interpolate texture0:modulate depth depthwrite
+    /// colorwrite:rgba8"), the draws that chose it and the fragments it shaded.
+    struct Program {
+        std::string instance, stages;
+        std::uint64_t draws = 0, fragments = 0;
+    };
+    std::vector<Program> programs;
+    /// One plane of the target: "color" or "depth", its format, its bytes.
+    struct Plane {
+        std::string name, format;
+        std::uint64_t bytes = 0;
+    };
+    std::vector<Plane> planes;
 };
 
 /// Quality options of the fixed-function pipeline (what the accuracy report

@@ -260,6 +260,12 @@ void Graphics3D::render(World& world) {
     d.stats.trianglesClipped = fs.trianglesClipped;
     d.stats.fragmentsShaded = fs.fragmentsShaded;
     d.stats.fragmentsWritten = fs.fragmentsWritten;
+    d.stats.programs.clear();
+    for (const rast::ProgramStats& p : d.rasterizer.programStats())
+        d.stats.programs.push_back({p.instance, p.stages, p.draws, p.fragments});
+    const auto pixels = static_cast<std::uint64_t>(w) * static_cast<std::uint64_t>(h);
+    d.stats.planes = {{"color", rgba ? "rgba8" : "rgb8", pixels * (rgba ? 4u : 3u)}};
+    if (d.depthEnabled) d.stats.planes.push_back({"depth", "d32f", pixels * 4u});
 }
 
 } // namespace tessera
