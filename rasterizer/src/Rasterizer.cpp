@@ -304,7 +304,6 @@ void Rasterizer::Impl::flush() {
 }
 
 void Rasterizer::Impl::renderBins() {
-    // Per-thread counters are merged once here — no atomics in the pixel path.
     for (FragmentCounters& c : counters) c.programShaded.assign(programs.size(), 0);
     executor.run(scene.tileCount(), &Impl::renderTask, this);
     // Per-thread counters are merged once here — no atomics in the pixel path.

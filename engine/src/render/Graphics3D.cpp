@@ -42,7 +42,7 @@ struct Graphics3D::Impl {
     }
     void drawItem(const render::RenderItem& item, const std::vector<render::CollectedLight>& lights,
                   const glm::mat4& projection);
-    void applyBackground(const Background* bg, const rast::Surfaces& surfaces);
+    void drawBackgroundImage(const Background& bg, const rast::Surfaces& surfaces);
 };
 
 using render::toRast;
@@ -88,18 +88,13 @@ const RenderQuality& Graphics3D::getQuality() const noexcept { return impl_->qua
 const RenderStats& Graphics3D::getStats() const noexcept { return impl_->stats; }
 int Graphics3D::getThreadCount() const noexcept { return impl_->rasterizer.threadCount(); }
 
-void Graphics3D::Impl::applyBackground(const Background* bg, const rast::Surfaces& surfaces) {
-    if (!bg) return;
-    // Clears of the viewport, in the target's formats, before the frame's draws:
-    // colour (or the image, which covers every viewport pixel) and depth.
+void Graphics3D::Impl::drawBackgroundImage(const Background& background, const rast::Surfaces& surfaces) {
+    // Every viewport pixel gets a texel or, outside a BORDER axis, the colour, so
+    // this replaces the colour clear; written before the frame's draws are rendered.
+    const Background* bg = &background;
     const int x0 = std::max(viewport.x, 0), y0 = std::max(viewport.y, 0);
     const int x1 = std::min(viewport.x + viewport.width, surfaces.width);
     const int y1 = std::min(viewport.y + viewport.height, surfaces.height);
-    if (x0 >= x1 || y0 >= y1) return;
-    if (bg->isDepthClearEnabled() && depthEnabled)
-        for (int y = y0; y < y1; ++y)
-            std::fill_n(depth.begin() + static_cast<std::ptrdiff_t>(y) * surfaces.width + x0, x1 - x0, 1.0f);
-    if (!bg->isColorClearEnabled()) return;
     const int bpp = surfaces.color.format == rast::ColorFormat::RGBA8 ? 4 : 3;
     const glm::vec4 c = glm::clamp(bg->getColor(), 0.0f, 1.0f);
     const std::uint8_t clearColor[4] = {render::toUnorm8(c.r), render::toUnorm8(c.g), render::toUnorm8(c.b),
@@ -236,16 +231,20 @@ void Graphics3D::render(World& world) {
     }
     d.sceneFog = world.getFog().get();
 
-    d.applyBackground(world.getBackground().get(), surfaces);
+    // The Background's clears of the viewport (M3G; none: colour (0, 0, 0, 0) and
+    // depth). An image stands in for the colour clear.
+    const Background* bg = world.getBackground().get();
+    const bool image = bg && bg->isColorClearEnabled() && bg->getImage();
+    if (image) d.drawBackgroundImage(*bg, surfaces);
     d.rasterizer.beginFrame(surfaces, d.viewport);
-    if (!world.getBackground()) { // M3G: no Background clears colour to (0, 0, 0, 0) and depth
-        rast::ClearParams clear;
-        clear.colorValue = {0, 0, 0, 0};
-        clear.depth = d.depthEnabled;
-        clear.scissorTest = true;
-        clear.scissor = {d.viewport.x, d.viewport.y, d.viewport.width, d.viewport.height};
-        d.rasterizer.clear(clear);
-    }
+    rast::ClearParams clear;
+    clear.color = !bg || (bg->isColorClearEnabled() && !image);
+    clear.depth = d.depthEnabled && (!bg || bg->isDepthClearEnabled());
+    const glm::vec4 c = bg ? bg->getColor() : glm::vec4(0.0f);
+    clear.colorValue = {c.r, c.g, c.b, c.a};
+    clear.scissorTest = true;
+    clear.scissor = {d.viewport.x, d.viewport.y, d.viewport.width, d.viewport.height};
+    d.rasterizer.clear(clear);
 
     d.geometry.collectGarbage();
     const auto lights = render::collectLights(world, view);

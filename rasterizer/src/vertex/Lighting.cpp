@@ -121,8 +121,8 @@ void prepareLighting(const PipelineState& state, const Uniforms& u, LightingSetu
         copy4(L.diffuse, p.diffuse);
         copy4(L.specular, p.specular);
         L.spot = p.spotCutoff != 180.0f;
-        // cos 90° exactly 0 (the float formula gives −4e−8).
-        L.spotCosCutoff = p.spotCutoff == 90.0f ? 0.0f : std::cos(p.spotCutoff * 3.14159265358979323846f / 180.0f);
+        // In double: cos 90° is then 6e−17, not the float formula's −4e−8.
+        L.spotCosCutoff = static_cast<float>(std::cos(double(p.spotCutoff) * 3.14159265358979323846 / 180.0));
         L.spotExponent = p.spotExponent;
         L.k0 = p.constantAttenuation;
         L.k1 = p.linearAttenuation;
