@@ -6,7 +6,11 @@
 // projective: division by q per fragment). Tessera's additions, which
 // GLTF-MAPPING.md §2 `textures` needs: the texture-coordinate set that feeds the
 // unit (glTF's texCoord; −1 = the unit's own), texture-coordinate generation,
-// and a TextureCombiner replacing the blending function (GL_COMBINE).
+// and a TextureCombiner replacing the blending function (GL_COMBINE); and two
+// inputs the frame compiler recomputes every frame (GLTF-MAPPING.md §2
+// `projector`, `bumpLight`; docs/texturing.md): a projector camera that makes
+// the texture matrix, and a light whose tangent-space direction becomes the
+// primary colour for dot3 bump mapping.
 #pragma once
 
 #include <engine/TextureCombiner.h>
@@ -16,6 +20,9 @@
 #include <glm/vec4.hpp>
 
 namespace tessera {
+
+class Camera;
+class Light;
 
 class Texture : public Transformable {
 public:
@@ -66,6 +73,36 @@ public:
     void setGenerationPlanes(const std::array<glm::vec4, 4>& planes) { planes_ = planes; touch(); }
     const std::array<glm::vec4, 4>& getGenerationPlanes() const noexcept { return planes_; }
 
+    /// Projective texturing (the book's eq. 3.8): every frame the unit's texture matrix
+    /// becomes T = B·P·M_we·M_ow — P the projector's projection (Camera::getProjection
+    /// with aspect 1, i.e. its own aspect ratio or 1 when it has none), M_we world →
+    /// projector (the inverse of its world transform), M_ow the drawn mesh's object →
+    /// world, B the bias [−1, 1] → [0, 1] — applied to the object-space position
+    /// (x, y, z, 1): while a projector is set the unit's coordinates are POSITION's
+    /// whatever setCoordinateGeneration says, and the texture's own transform is
+    /// ignored. Where the interpolated q ≤ 0 (behind the projector's plane) the unit's
+    /// texel is (0, 0, 0, 0) before its base format applies, so MODULATE, REPLACE and
+    /// ADD give no light there. A projector with a singular world transform switches
+    /// the unit off for that draw. Non-owning (like M3G references: the camera must
+    /// outlive its use here); null switches projection off. Throws nothing.
+    void setProjector(Camera* projector) noexcept { projector_ = projector; touch(); }
+    Camera* getProjector() const noexcept { return projector_; }
+
+    /// Dot3 bump lighting: every frame, each vertex's primary colour becomes
+    /// 0.5·L + 0.5 (alpha: the colour's own) with L the unit tangent-space direction
+    /// from the vertex to `light` — DIRECTIONAL (and AMBIENT): towards the light, −its
+    /// direction; OMNI, SPOT: towards its position — in the frame (T, B = w·(N × T), N)
+    /// of the vertex buffer's tangents (xyz, handedness w) and normals, T made
+    /// orthogonal to N. Without tangents T comes from the texture coordinates of this
+    /// unit's set (per-triangle ∂position/∂s, summed per vertex), else any unit vector
+    /// orthogonal to N; without normals N = +Z of object space. Directions are taken in
+    /// object space. Only the vertex colour is replaced: an appearance with a Material
+    /// lights it as usual (use none, and a DOT3_RGB TextureCombiner). Non-owning; null:
+    /// off. Throws nothing.
+    void setBumpLight(Light* light) noexcept { bumpLight_ = light; touch(); }
+    Light* getBumpLight() const noexcept { return bumpLight_; }
+
+    /// The combiner, then the projector and the bump light when set (non-owning).
     std::vector<Object3D*> getReferences() const override;
 
 protected:
@@ -80,6 +117,10 @@ private:
     int coordinateSet_ = -1;
     Coordinates coordinates_ = TEXCOORD;
     std::array<glm::vec4, 4> planes_{glm::vec4(1, 0, 0, 0), glm::vec4(0, 1, 0, 0), glm::vec4(0.0f), glm::vec4(0.0f)};
+    // Non-owning references to nodes (duplicate() keeps them: they lie outside the
+    // texture, as alignment references leaving a duplicated subtree do).
+    Camera* projector_ = nullptr;
+    Light* bumpLight_ = nullptr;
 };
 
 } // namespace tessera

@@ -1,7 +1,8 @@
 // VertexBuffer: the vertex arrays of a Mesh (M3G 1.1). Positions and texture
 // coordinates carry M3G's scale and bias (value · scale + bias); normals and
 // colours are used as their (normalized) values. Without a colour array every
-// vertex has the default colour (white).
+// vertex has the default colour (white). Tangents (glTF TANGENT) are only read
+// by dot3 bump lighting (Texture::setBumpLight).
 #pragma once
 
 #include <engine/VertexArray.h>
@@ -25,12 +26,16 @@ public:
     void setTexCoords(int unit, Ref<VertexArray> texCoords, float scale = 1.0f,
                       const glm::vec3& bias = glm::vec3(0.0f)); ///< 1–4 components
     void setDefaultColor(const glm::vec4& rgba) { defaultColor_ = rgba; touch(); }
+    /// Expects 4 components: xyz the tangent, w = ±1 the handedness of the bitangent
+    /// B = w·(N × T) (glTF TANGENT). Null removes them.
+    void setTangents(Ref<VertexArray> tangents);
 
     const Ref<VertexArray>& getPositions() const noexcept { return positions_; }
     float getPositionScale() const noexcept { return positionScale_; }
     const glm::vec3& getPositionBias() const noexcept { return positionBias_; }
     const Ref<VertexArray>& getNormals() const noexcept { return normals_; }
     const Ref<VertexArray>& getColors() const noexcept { return colors_; }
+    const Ref<VertexArray>& getTangents() const noexcept { return tangents_; }
     const Ref<VertexArray>& getTexCoords(int unit) const;
     float getTexCoordScale(int unit) const;
     const glm::vec3& getTexCoordBias(int unit) const;
@@ -46,7 +51,7 @@ public:
 
 private:
     void checkCount(const VertexArray& a, const char* call) const;
-    Ref<VertexArray> positions_, normals_, colors_;
+    Ref<VertexArray> positions_, normals_, colors_, tangents_;
     float positionScale_ = 1.0f;
     glm::vec3 positionBias_{0.0f};
     std::array<Ref<VertexArray>, MAX_TEXTURE_UNITS> texCoords_{};

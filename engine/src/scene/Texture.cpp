@@ -1,6 +1,9 @@
 // Texture: filters, wraps, function, combiner and coordinates of a texture unit.
 #include <engine/Texture.h>
 
+#include <engine/Camera.h>
+#include <engine/Light.h>
+
 #include "detail/Check.h"
 
 namespace tessera {
@@ -57,6 +60,8 @@ void Texture::setCoordinateGeneration(Coordinates mode) {
 std::vector<Object3D*> Texture::getReferences() const {
     std::vector<Object3D*> refs = Transformable::getReferences();
     if (combiner_) refs.push_back(combiner_.get());
+    if (projector_) refs.push_back(projector_);
+    if (bumpLight_) refs.push_back(bumpLight_);
     return refs;
 }
 

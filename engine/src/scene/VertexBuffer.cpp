@@ -13,7 +13,7 @@ void VertexBuffer::checkCount(const VertexArray& a, const char* call) const {
 }
 
 int VertexBuffer::getVertexCount() const noexcept {
-    for (const VertexArray* a : {positions_.get(), normals_.get(), colors_.get()})
+    for (const VertexArray* a : {positions_.get(), normals_.get(), colors_.get(), tangents_.get()})
         if (a) return a->getVertexCount();
     for (const auto& t : texCoords_)
         if (t) return t->getVertexCount();
@@ -52,6 +52,17 @@ void VertexBuffer::setColors(Ref<VertexArray> colors) {
     touch();
 }
 
+void VertexBuffer::setTangents(Ref<VertexArray> tangents) {
+    const char* call = "VertexBuffer::setTangents()";
+    if (tangents) {
+        detail::checkArgument(tangents->getComponentCount() == 4, call,
+                              detail::concat("tangents need 4 components, not ", tangents->getComponentCount()));
+        if (tangents_ != tangents) checkCount(*tangents, call);
+    }
+    tangents_ = std::move(tangents);
+    touch();
+}
+
 void VertexBuffer::setTexCoords(int unit, Ref<VertexArray> texCoords, float scale, const glm::vec3& bias) {
     const char* call = "VertexBuffer::setTexCoords()";
     detail::checkIndex(unit, MAX_TEXTURE_UNITS, call, "unit");
@@ -77,7 +88,7 @@ const glm::vec3& VertexBuffer::getTexCoordBias(int unit) const {
 
 std::vector<Object3D*> VertexBuffer::getReferences() const {
     std::vector<Object3D*> r;
-    for (const VertexArray* a : {positions_.get(), normals_.get(), colors_.get()})
+    for (const VertexArray* a : {positions_.get(), normals_.get(), colors_.get(), tangents_.get()})
         if (a) r.push_back(const_cast<VertexArray*>(a));
     for (const auto& t : texCoords_)
         if (t) r.push_back(t.get());
