@@ -20,7 +20,14 @@
 //   SQUAD   squad(s, q_k, a_k, b_{k+1}, q_{k+1}) with, writing L(p, q) = log(p*·q)
 //           and c_k = ½(L(q_k, q_{k+1}) + L(q_{k−1}, q_k)) (the same scales S):
 //           a_k = q_k · exp(½(S_out·c_k − L(q_k, q_{k+1}))),
-//           b_k = q_k · exp(½(L(q_{k−1}, q_k) − S_in·c_k))   (m3gPrecalculateAB).
+//           b_k = q_k · exp(½(L(q_{k−1}, q_k) − S_in·c_k))   (m3gPrecalculateAB);
+//   CUBICSPLINE (a Tessera extension for glTF 2.0, Appendix C) Hermite with the
+//           tangents given per keyframe (setTangents), in value units per unit of
+//           sequence time, scaled by the segment length Δ_k:
+//           (2s³−3s²+1)·v_k + (s³−2s²+s)·Δ_k·b_k + (−2s³+3s²)·v_{k+1} + (s³−s²)·Δ_k·a_{k+1}
+//           with b_k the out-tangent of k and a_{k+1} the in-tangent of k+1 (0 until
+//           set). Values are not normalised: a quaternion track is renormalised by
+//           the ORIENTATION property (AnimationTarget), as glTF asks.
 // Quaternion keyframes (SLERP, SQUAD) are x, y, z, w and are normalised when set.
 #pragma once
 
@@ -33,7 +40,8 @@ namespace tessera {
 
 class KeyframeSequence : public Object3D {
 public:
-    enum Interpolation { LINEAR = 176, SLERP = 177, SPLINE = 178, SQUAD = 179, STEP = 180 };
+    /// M3G's five, then CUBICSPLINE (not an M3G constant: glTF's cubic spline).
+    enum Interpolation { LINEAR = 176, SLERP = 177, SPLINE = 178, SQUAD = 179, STEP = 180, CUBICSPLINE = 181 };
     enum RepeatMode { CONSTANT = 192, LOOP = 193 };
 
     /// Expects numKeyframes ≥ 1, numComponents ≥ 1, a known interpolation and 4
@@ -49,6 +57,12 @@ public:
     /// Returns the time of keyframe `index` and copies its value into `value` when
     /// it is not empty. Expects index in range and `value` empty or large enough.
     int getKeyframe(int index, std::span<float> value) const;
+
+    /// CUBICSPLINE only: sets keyframe `index`'s in-tangent (arriving) and out-tangent
+    /// (leaving), each getComponentCount() values per unit of sequence time. Expects
+    /// index in range (IndexOutOfBounds), a CUBICSPLINE sequence (IllegalState) and
+    /// enough values in both (IllegalArgument).
+    void setTangents(int index, std::span<const float> inTangent, std::span<const float> outTangent);
 
     /// Keyframes first … last (wrapping past the end when first > last) are used.
     /// Expects both in [0, getKeyframeCount()) (IndexOutOfBounds).
@@ -97,7 +111,7 @@ private:
     std::vector<float> values_;
     // Derived from the keyframes on the first sample after a change (M3G's "dirty").
     mutable bool dirty_ = true;
-    mutable std::vector<float> inTangents_, outTangents_; // SPLINE
+    mutable std::vector<float> inTangents_, outTangents_; // SPLINE (derived), CUBICSPLINE (set)
     mutable std::vector<float> a_, b_;                    // SQUAD, 4 floats (x, y, z, w) each
 };
 

@@ -24,13 +24,31 @@ KeyframeSequence::KeyframeSequence(int numKeyframes, int numComponents, Interpol
     const char* call = "KeyframeSequence::KeyframeSequence()";
     detail::checkArgument(numKeyframes >= 1, call, detail::concat("keyframe count ", numKeyframes, " must be >= 1"));
     detail::checkArgument(numComponents >= 1, call, detail::concat("component count ", numComponents, " must be >= 1"));
-    detail::checkArgument(interpolation >= LINEAR && interpolation <= STEP, call,
+    detail::checkArgument(interpolation >= LINEAR && interpolation <= CUBICSPLINE, call,
                           detail::concat("unknown interpolation ", int(interpolation)));
     detail::checkArgument(!((interpolation == SLERP || interpolation == SQUAD) && numComponents != 4), call,
                           detail::concat(interpolation == SLERP ? "SLERP" : "SQUAD", " needs 4 components, not ",
                                          numComponents));
     times_.assign(std::size_t(numKeyframes), 0);
     values_.assign(std::size_t(numKeyframes) * std::size_t(numComponents), 0.0f);
+    if (interpolation == CUBICSPLINE) {
+        inTangents_.assign(values_.size(), 0.0f);
+        outTangents_.assign(values_.size(), 0.0f);
+    }
+}
+
+void KeyframeSequence::setTangents(int index, std::span<const float> inTangent, std::span<const float> outTangent) {
+    const char* call = "KeyframeSequence::setTangents()";
+    detail::checkIndex(index, numKeyframes_, call);
+    if (interpolation_ != CUBICSPLINE)
+        raiseError(ErrorCode::IllegalState, detail::concat(call, ": the sequence is not CUBICSPLINE"));
+    const std::size_t n = std::size_t(numComponents_);
+    detail::checkArgument(inTangent.size() >= n && outTangent.size() >= n, call,
+                          detail::concat(inTangent.size(), " and ", outTangent.size(), " tangent values for ", n,
+                                         " components"));
+    std::copy_n(inTangent.begin(), n, inTangents_.begin() + std::ptrdiff_t(std::size_t(index) * n));
+    std::copy_n(outTangent.begin(), n, outTangents_.begin() + std::ptrdiff_t(std::size_t(index) * n));
+    touch();
 }
 
 void KeyframeSequence::setKeyframe(int index, int time, std::span<const float> value) {
@@ -213,6 +231,17 @@ int KeyframeSequence::sample(int time, std::span<float> out) const {
     case LINEAR:
         anim::lerp(out.first(n), s, {value(start), n}, {value(end), n});
         break;
+    case CUBICSPLINE: {
+        // glTF's tangents are per unit of time: scaled by the segment length to be
+        // per unit of s, as hermite() wants them.
+        std::vector<float> t0(n), t1(n);
+        for (std::size_t i = 0; i < n; ++i) {
+            t0[i] = outTangents_[std::size_t(start) * n + i] * float(d);
+            t1[i] = inTangents_[std::size_t(end) * n + i] * float(d);
+        }
+        anim::hermite(out.first(n), s, {value(start), n}, {value(end), n}, t0, t1);
+        break;
+    }
     case SPLINE:
         anim::hermite(out.first(n), s, {value(start), n}, {value(end), n},
                       {&outTangents_[std::size_t(start) * n], n}, {&inTangents_[std::size_t(end) * n], n});
