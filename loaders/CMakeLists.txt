@@ -13,6 +13,9 @@ add_library(tessera_loaders
   src/gltf/SceneBuilder.cpp
   src/gltf/MaterialMapping.cpp
   src/gltf/UriResolver.cpp
+  src/gltf/SkinBuilder.cpp
+  src/gltf/MorphBuilder.cpp
+  src/gltf/AnimationBuilder.cpp
 )
 add_library(tessera::loaders ALIAS tessera_loaders)
 target_include_directories(tessera_loaders

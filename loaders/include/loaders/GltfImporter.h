@@ -15,12 +15,14 @@
 #include <loaders/ImageIO.h>
 #include <loaders/ImportError.h>
 
+#include <engine/AnimationController.h>
 #include <engine/Camera.h>
 #include <engine/Light.h>
 #include <engine/World.h>
 
 #include <cstdint>
 #include <filesystem>
+#include <string>
 #include <vector>
 
 namespace tessera::loaders {
@@ -50,6 +52,31 @@ struct ImportResult {
     /// The headlight (when defaultLight): a sibling of the active camera with an
     /// identity transform. To follow another camera, move it to that camera's parent.
     Light* headlight = nullptr;
+
+    /// One glTF animation: an AnimationController driving the tracks of all its
+    /// channels. Its keyframe times are in ticks of 1/ticksPerSecond s (1 µs, coarser
+    /// only for animations longer than about 2000 s) and its speed is
+    /// ticksPerSecond / 1000, so world time is in milliseconds as M3G's animate(int).
+    /// Imported with weight 0: nothing moves until apply() (or you) says so, and a
+    /// still render shows the stored pose (GLTF-MAPPING.md §3.12).
+    struct Animation {
+        std::string name;
+        Ref<AnimationController> controller;
+        float duration = 0.0f;          ///< seconds: the latest keyframe time of its samplers
+        float ticksPerSecond = 1.0e6f;  ///< sequence time units per second
+    };
+    std::vector<Animation> animations;  ///< in the file's order
+
+    /// Poses the world at `seconds` into animation `index` (clamped to its keyframes,
+    /// as glTF does before the first and after the last): that controller gets weight
+    /// 1 and the position seconds · ticksPerSecond at world time 0, every other
+    /// controller weight 0, then world->animate(0). Properties the animation does not
+    /// animate keep their current values. To play it yourself instead: setWeight(1),
+    /// setPosition(0, startMs), then world->animate(nowMs) each frame.
+    /// Expects index < animations.size() (tessera::Error IndexOutOfBounds) and finite
+    /// seconds (IllegalArgument).
+    void apply(std::size_t index, float seconds);
+
     Diagnostics diagnostics;
 };
 

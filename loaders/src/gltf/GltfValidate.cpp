@@ -6,7 +6,10 @@
 // hierarchy (cycles, several parents, depth) and extensionsRequired.
 // Values that only matter when building (attribute counts, index values) are
 // checked by SceneBuilder and AccessorReader.
+#include "AnimationBuilder.h"
 #include "GltfContext.h"
+#include "MorphBuilder.h"
+#include "SkinBuilder.h"
 
 #include <cmath>
 #include <set>
@@ -101,7 +104,9 @@ public:
         meshes();
         nodes();
         scenes();
-        unsupportedFeatures();
+        validateSkins(ctx);
+        validateMorphTargets(ctx);
+        validateAnimations(ctx);
     }
 
 private:
@@ -636,7 +641,6 @@ private:
                 index(prim, "material", p, "materials", "material");
                 const std::int64_t mode = integer(prim, "mode", p, 4, false);
                 if (mode > 6) ctx.fail(Kind::Malformed, p + "/mode", "invalid mode " + std::to_string(mode));
-                if (member(prim, "targets")) ctx.warn(p + "/targets", "morph targets are not supported yet; ignored");
             }
         }
     }
@@ -650,8 +654,7 @@ private:
             const std::string p = pointer("/nodes", i);
             index(a[i], "mesh", p, "meshes", "mesh");
             index(a[i], "camera", p, "cameras", "camera");
-            if (index(a[i], "skin", p, "skins", "skin") >= 0)
-                ctx.warn(p + "/skin", "skins are not supported yet; the mesh is drawn unskinned");
+            index(a[i], "skin", p, "skins", "skin");
             numbers(a[i], "matrix", p, 16);
             numbers(a[i], "translation", p, 3);
             numbers(a[i], "rotation", p, 4);
@@ -740,11 +743,6 @@ private:
             }
         }
         index(d, "scene", "", "scenes", "scene");
-    }
-
-    void unsupportedFeatures() {
-        if (count("animations") > 0) ctx.warn("/animations", "animations are not supported yet; ignored");
-        if (count("skins") > 0) ctx.warn("/skins", "skins are not supported yet; ignored");
     }
 };
 

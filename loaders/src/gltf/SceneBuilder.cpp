@@ -9,8 +9,12 @@
 // lets a client render nothing when no scene is given; importing stray nodes
 // would guess the author's intent).
 #include "AccessorReader.h"
+#include "AnimationBuilder.h"
 #include "GltfContext.h"
 #include "MaterialMapping.h"
+#include "MorphBuilder.h"
+#include "SceneObjects.h"
+#include "SkinBuilder.h"
 
 #include <engine/Group.h>
 #include <engine/Light.h>
@@ -46,6 +50,8 @@ struct BuiltPrimitive {
     bool vertexColors = false;
     int material = -1;
     std::vector<glm::vec3> positions; ///< object space, for the default camera's bounds
+    std::size_t sourceCount = 0;          ///< the accessors' element count
+    std::vector<std::uint32_t> corners;   ///< when un-indexed: vertex i is source vertex corners[i]
 };
 
 Ref<VertexArray> makeArray(const AccessorData& a) {
@@ -94,6 +100,7 @@ public:
         ImportResult result;
         result.world = std::make_shared<World>();
         result.world->setBackground(std::make_shared<Background>());
+        objects.resize(ctx.model.nodes.size());
         const auto& scenes = ctx.model.scenes;
         int scene = ctx.options.scene;
         if (scene >= 0) {
@@ -111,6 +118,8 @@ public:
                 result.world->addChild(buildNode(root, glm::mat4(1.0f), result));
             result.world->setName(scenes[std::size_t(scene)].name);
         }
+        // Skinned meshes at the root: their joints give the world placement (SkinBuilder.h).
+        for (const auto& m : skins.meshes()) result.world->addChild(m);
 
         // The implicit global ambient of GL's light model (0.2, 0.2, 0.2).
         auto ambient = std::make_shared<Light>();
@@ -136,12 +145,16 @@ public:
             result.headlight = headlight.get();
             result.defaultLight = true;
         }
+        result.animations = buildAnimations(ctx, objects);
         return result;
     }
 
 private:
     Context& ctx;
     MaterialMapper materials;
+    SceneObjects objects;
+    SkinBuilder skins{ctx, objects};
+    MorphBuilder morphs{ctx, objects};
     std::map<std::pair<int, int>, BuiltPrimitive> primitives;
     int lightCount = 0;
     bool sawLightNode = false;
@@ -153,6 +166,8 @@ private:
         const std::string path = pointer("/nodes", index);
         auto group = std::make_shared<Group>();
         group->setName(node.name);
+        objects.nodes[std::size_t(index)].push_back(group.get());
+        objects.hasMatrix[std::size_t(index)] = node.matrix.size() == 16;
         glm::mat4 local(1.0f);
         if (node.matrix.size() == 16) {
             float m[16];
@@ -173,7 +188,7 @@ private:
         const glm::mat4 world = parentWorld * local;
         const bool flip = glm::determinant(world) < 0.0f;
 
-        if (node.mesh >= 0) addMesh(*group, node.mesh, world, flip);
+        if (node.mesh >= 0) addMesh(*group, index, node.mesh, world, flip);
         if (node.camera >= 0) {
             auto camera = makeCamera(node.camera);
             if (!node.name.empty()) camera->setName(node.name);
@@ -241,7 +256,7 @@ private:
         group.addChild(light);
     }
 
-    void addMesh(Group& group, int meshIndex, const glm::mat4& world, bool flip) {
+    void addMesh(Group& group, int nodeIndex, int meshIndex, const glm::mat4& world, bool flip) {
         const auto& mesh = ctx.model.meshes[std::size_t(meshIndex)];
         for (std::size_t k = 0; k < mesh.primitives.size(); ++k) {
             auto key = std::make_pair(meshIndex, int(k));
@@ -250,12 +265,25 @@ private:
             const BuiltPrimitive& p = it->second;
             if (p.skipped) continue;
             auto app = materials.appearance(p.material, p.vertexColors, flip);
-            auto m = std::make_shared<Mesh>(p.vertices, std::vector<Ref<IndexBuffer>>{p.indices},
-                                            std::vector<Ref<Appearance>>{app});
+            Ref<Mesh> m;
+            SkinBuilder::Built skinned;
+            if (skins.isSkinned(nodeIndex)) {
+                if (morphs.hasTargets(meshIndex, int(k)))
+                    ctx.warn(pointer("/meshes", meshIndex, "primitives", k, "targets"),
+                             "the engine cannot morph a skinned mesh; the skin is used, the targets ignored");
+                skinned = skins.build(nodeIndex, int(k), p.vertices, p.indices, app, p.sourceCount, p.corners,
+                                      p.positions);
+                m = skinned.mesh; // placed at the World's root by run()
+            } else if (morphs.hasTargets(meshIndex, int(k))) {
+                m = morphs.build(nodeIndex, int(k), p.vertices, p.indices, app, p.sourceCount, p.corners);
+            }
+            if (!m) m = std::make_shared<Mesh>(p.vertices, std::vector<Ref<IndexBuffer>>{p.indices},
+                                               std::vector<Ref<Appearance>>{app});
             m->setName(mesh.name);
-            group.addChild(m);
-            for (const glm::vec3& v : p.positions) {
-                const glm::vec3 w = glm::vec3(world * glm::vec4(v, 1.0f));
+            if (!skinned.mesh) group.addChild(m);
+            const glm::mat4 toWorld = skinned.mesh ? glm::mat4(1.0f) : world;
+            for (const glm::vec3& v : skinned.mesh ? skinned.bounds : p.positions) {
+                const glm::vec3 w = glm::vec3(toWorld * glm::vec4(v, 1.0f));
                 if (!std::isfinite(w.x) || !std::isfinite(w.y) || !std::isfinite(w.z)) continue;
                 boundsMin = glm::min(boundsMin, w);
                 boundsMax = glm::max(boundsMax, w);
@@ -297,6 +325,7 @@ private:
         AccessorData positions = readAccessor(ctx, pos->second);
         checkAttribute(positions, "POSITION", attrPath("POSITION"), {5126, 5120, 5121, 5122, 5123}, {3}, false);
         const std::size_t vertexCount = positions.count;
+        out.sourceCount = vertexCount;
         std::optional<AccessorData> normals, colors;
         std::vector<std::pair<int, AccessorData>> texCoords;
         for (const auto& [semantic, accessor] : prim.attributes) {
@@ -355,6 +384,7 @@ private:
         // Without NORMAL: flat normals, one per triangle, on un-indexed vertices.
         std::vector<float> flatNormals;
         if (!normals) {
+            out.corners = triangles;
             positions = gather(positions, triangles);
             if (colors) colors = gather(*colors, triangles);
             for (auto& tc : texCoords) tc.second = gather(tc.second, triangles);
