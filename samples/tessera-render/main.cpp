@@ -3,7 +3,7 @@
 //     tessera-render SCENE.gltf|SCENE.glb -o OUT.png [--size WxH] [--threads N]
 //                    [--camera INDEX|NAME] [--repeat N] [--per-pixel-lighting]
 //                    [--fog-distance z|radial] [--per-vertex-fog] [--antialias] [--dither]
-//                    [--sort-opaque] [--no-culling] [--stats]
+//                    [--sort-opaque] [--no-culling] [--stats] [--time SECONDS [--animation INDEX]]
 //
 // Exit status: 0 on success; 2 for bad input (a file the importer refuses, or a
 // bad command line) with one line on stderr naming the file, the JSON path and
@@ -18,6 +18,8 @@
 #include <algorithm>
 #include <charconv>
 #include <chrono>
+#include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <exception>
 #include <optional>
@@ -31,7 +33,7 @@ constexpr const char* USAGE =
     "usage: tessera-render SCENE.gltf|SCENE.glb -o OUT.png [--size WxH] [--threads N]\n"
     "                      [--camera INDEX|NAME] [--repeat N] [--per-pixel-lighting]\n"
     "                      [--fog-distance z|radial] [--per-vertex-fog] [--antialias] [--dither]\n"
-    "                      [--sort-opaque] [--no-culling] [--stats]\n"
+    "                      [--sort-opaque] [--no-culling] [--stats] [--time SECONDS [--animation INDEX]]\n"
     "  -o, --output FILE   image to write (format from the extension: .png, .exr, .tif, ...)\n"
     "  --size WxH          image size in pixels (default 512x512)\n"
     "  --threads N         rendering threads (default: every hardware thread; 0 = calling thread)\n"
@@ -47,6 +49,8 @@ constexpr const char* USAGE =
     "  --stats             print the last frame's counters as JSON on stdout (draws, triangles,\n"
     "                      fragments, nodes visited and culled, each fragment program's stages\n"
     "                      and fragments, the planes with their bytes allocated and touched)\n"
+    "  --time SECONDS      pose the scene at this time of an animation (default: the stored pose)\n"
+    "  --animation INDEX   the glTF animation --time plays (default 0)\n"
     "  -h, --help          print this help\n";
 
 struct UsageError {
@@ -62,6 +66,8 @@ struct Options {
     tessera::RenderQuality quality;
     int hints = 0;
     bool stats = false;
+    std::optional<float> time;
+    int animation = 0;
 };
 
 bool parseInt(const std::string& s, int& out) {
@@ -107,6 +113,17 @@ Options parseArguments(int argc, char** argv, bool& help) {
             o.quality.sortOpaque = true;
         } else if (a == "--no-culling") {
             o.quality.culling = false;
+        } else if (a == "--time") {
+            const std::string v = value(i, a);
+            char* end = nullptr;
+            const float t = std::strtof(v.c_str(), &end);
+            if (v.empty() || *end != '\0' || !std::isfinite(t))
+                throw UsageError{"--time wants a number of seconds, not '" + v + "'"};
+            o.time = t;
+        } else if (a == "--animation") {
+            const std::string v = value(i, a);
+            if (!parseInt(v, o.animation) || o.animation < 0)
+                throw UsageError{"--animation wants an index ≥ 0, not '" + v + "'"};
         } else if (a == "--stats") {
             o.stats = true;
         } else if (a == "--per-vertex-fog") {
@@ -177,6 +194,12 @@ int run(int argc, char** argv) {
     tessera::loaders::ImportOptions io;
     io.viewportAspect = float(o.width) / float(o.height);
     auto scene = tessera::loaders::importGltf(o.scene, io);
+    if (o.time) {
+        if (std::size_t(o.animation) >= scene.animations.size())
+            throw UsageError{"--animation " + std::to_string(o.animation) + ": the scene has " +
+                             std::to_string(scene.animations.size()) + " animation(s)"};
+        scene.apply(std::size_t(o.animation), *o.time);
+    }
     if (o.camera) {
         tessera::Camera* camera = pickCamera(scene, *o.camera);
         scene.world->setActiveCamera(camera);
