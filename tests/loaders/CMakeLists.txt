@@ -5,6 +5,10 @@ add_executable(loaders_tests
   GltfErrorsTest.cpp
   CliTest.cpp
   GltfCorpusTest.cpp
+  GltfSkinTest.cpp
+  GltfMorphTest.cpp
+  GltfAnimationTest.cpp
+  AnimationCliTest.cpp
 )
 target_link_libraries(loaders_tests PRIVATE tessera::loaders tessera_test_main)
 target_compile_definitions(loaders_tests PRIVATE
