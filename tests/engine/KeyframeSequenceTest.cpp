@@ -212,8 +212,8 @@ TEST_CASE("KeyframeSequence: error messages", "[engine][animation][errors]") {
           std::pair{ErrorCode::IllegalArgument, std::string("KeyframeSequence::KeyframeSequence(): SLERP needs 4 components, not 3")});
     CHECK(errorOf([] { K(2, 1, K::SQUAD); }) ==
           std::pair{ErrorCode::IllegalArgument, std::string("KeyframeSequence::KeyframeSequence(): SQUAD needs 4 components, not 1")});
-    CHECK(errorOf([] { K(2, 1, K::Interpolation(181)); }) ==
-          std::pair{ErrorCode::IllegalArgument, std::string("KeyframeSequence::KeyframeSequence(): unknown interpolation 181")});
+    CHECK(errorOf([] { K(2, 1, K::Interpolation(182)); }) ==
+          std::pair{ErrorCode::IllegalArgument, std::string("KeyframeSequence::KeyframeSequence(): unknown interpolation 182")});
     K s(2, 2, K::LINEAR);
     const std::array<float, 2> v{1, 2};
     CHECK(errorOf([&] { s.setKeyframe(2, 0, v); }) ==
