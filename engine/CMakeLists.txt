@@ -51,6 +51,9 @@ add_library(tessera_engine
   src/pick/RayTriangle.cpp
   src/render/Deformer.cpp
   src/render/SpriteGeometry.cpp
+  src/render/ProjectorMatrix.cpp
+  src/render/BumpColors.cpp
+  src/render/RenderedCubes.cpp
 )
 add_library(tessera::engine ALIAS tessera_engine)
 target_include_directories(tessera_engine

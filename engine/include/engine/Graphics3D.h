@@ -18,7 +18,9 @@
 // target's would (depth 1, stencil 0; GLTF-MAPPING.md §3.7). render(World)
 // clears as the World's Background says — colour (or the background image) and
 // depth each if enabled; without a Background, colour (0, 0, 0, 0) and depth —
-// and the stencil plane to 0.
+// and the stencil plane to 0. Cube maps the engine renders (TextureCube::
+// setRenderSource) are drawn by render(World) into their faces first, with
+// their own planes; a DrawRecorder sees the main pass only.
 #pragma once
 
 #include <engine/Appearance.h>
@@ -49,6 +51,12 @@ struct RenderStats {
     std::uint64_t nodesVisited = 0;   ///< rendering-enabled nodes the traversal reached
     std::uint64_t nodesCulled = 0;    ///< nodes whose bounding box was outside the view frustum
     std::uint64_t meshesDeformed = 0; ///< skinned or morphed meshes whose vertices were recomputed (inputs changed)
+    /// Submeshes whose dot3 bump-light colours were recomputed (Texture::setBumpLight;
+    /// 0 in a frame where nothing they depend on changed).
+    std::uint64_t bumpColorsComputed = 0;
+    /// Cube-map faces rendered by render(World) before its main pass
+    /// (TextureCube::setRenderSource; 6 per cube re-rendered, 0 when nothing changed).
+    std::uint64_t cubeFacesRendered = 0;
     int samples = 1;                  ///< samples per pixel of the frame's planes
     bool colorBufferRead = false;     ///< some draw reads the colour buffer (blending, logic op)
     /// One fragment program of the frame: the template instance that ran it, the

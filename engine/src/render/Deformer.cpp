@@ -259,6 +259,7 @@ const VertexStreams& Deformer::streams(const Mesh& mesh, GeometryCache& geometry
     e.revisions = std::move(revisions);
     e.values = std::move(values);
     e.streams = std::move(s);
+    e.streams.version = nextStreamsVersion();
     ++recomputations_;
     return e.streams;
 }

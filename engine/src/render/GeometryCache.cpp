@@ -2,9 +2,16 @@
 #include "render/GeometryCache.h"
 
 #include <algorithm>
+#include <atomic>
 #include <limits>
 
 namespace tessera::render {
+
+std::uint64_t nextStreamsVersion() noexcept {
+    static std::atomic<std::uint64_t> counter{0};
+    return ++counter;
+}
+
 namespace {
 
 std::vector<unsigned> revisionsOf(const VertexBuffer& b) {
@@ -42,6 +49,7 @@ VertexStreams build(const VertexBuffer& b) {
         if (s.vertexCount > 0) { s.boundsMin = lo; s.boundsMax = hi; }
     }
     if (const auto& n = b.getNormals()) s.normals = n->toFloats();
+    if (const auto& t = b.getTangents()) s.tangents = t->toFloats();
     if (const auto& c = b.getColors()) {
         s.colorComponents = c->getComponentCount();
         s.colors = c->toFloats();
@@ -105,6 +113,7 @@ const VertexStreams& GeometryCache::streams(const VertexBuffer& buffer) {
         e.owner = self;
         e.revisions = revisions;
         e.streams = build(buffer);
+        e.streams.version = nextStreamsVersion();
     }
     return e.streams;
 }

@@ -12,6 +12,7 @@
 #include <rasterizer/Texture.h>
 
 #include <array>
+#include <cstdint>
 #include <glm/vec3.hpp>
 #include <memory>
 #include <unordered_map>
@@ -27,10 +28,19 @@ struct VertexStreams {
     std::vector<float> normals;     ///< 3 per vertex, empty when absent
     std::vector<float> colors;      ///< colorComponents per vertex, empty when absent
     int colorComponents = 0;
+    /// 4 per vertex (xyz, handedness), empty when absent; only bump lighting reads
+    /// them, and deformation leaves them as they are (BumpColors.h).
+    std::vector<float> tangents;
     std::array<std::vector<float>, VertexBuffer::MAX_TEXTURE_UNITS> texCoords{};
     std::array<int, VertexBuffer::MAX_TEXTURE_UNITS> texCoordComponents{};
     glm::vec3 boundsMin{0.0f}, boundsMax{0.0f}; ///< object-space box of the positions
+    /// Unique per computed content, process-wide (nextStreamsVersion): caches of values
+    /// derived from the streams (BumpColors) compare it instead of the data.
+    std::uint64_t version = 0;
 };
+
+/// A new, never used VertexStreams::version (thread-safe).
+std::uint64_t nextStreamsVersion() noexcept;
 
 class GeometryCache {
 public:

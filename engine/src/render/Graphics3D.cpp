@@ -1,18 +1,25 @@
 // Graphics3D: target binding and the render calls — the frame compiler's driver.
 // Per call: camera and view matrix → lights in eye space → render queue (cull,
 // sort) → one prepared draw per item → the planes those draws need → clear →
-// draws → finish → resolve samples into the target.
+// draws → finish → resolve samples into the target. render(World) first renders
+// the cube maps its drawn appearances ask the engine to render (RenderedCubes.h);
+// prepare() recomputes projector matrices and bump colours for the units that
+// have them (ProjectorMatrix.h, BumpColors.h). A scene without either runs none
+// of that code (a pointer test per unit).
 #include <engine/Graphics3D.h>
 
 #include "detail/Check.h"
 #include "render/AppearanceCompiler.h"
+#include "render/BumpColors.h"
 #include "render/Deformer.h"
 #include "render/FramePlanes.h"
 #include "render/GeometryCache.h"
 #include "render/LightCollector.h"
 #include "render/PlaneTraffic.h"
+#include "render/ProjectorMatrix.h"
 #include "render/RastConvert.h"
 #include "render/RenderQueue.h"
+#include "render/RenderedCubes.h"
 #include "render/SpriteGeometry.h"
 
 #include <engine/Mesh.h>
@@ -81,6 +88,15 @@ struct Graphics3D::Impl {
     Camera* camera = nullptr;           // immediate mode and render(Node)
     glm::mat4 cameraToWorld{1.0f};
     std::vector<ImmediateLight> immediate; // addLight()'s lights, in index order
+    // Per-frame texture inputs (projectors, bump lights, rendered cubes).
+    render::BumpColors bump;
+    render::CubeRenderState cubeState;
+    render::RenderQueue cubeQueue;   // the cube passes' queue (the main one is kept meanwhile)
+    render::FramePlanes cubePlanes;  // the cube passes' planes
+    glm::mat4 frameCameraToWorld{1.0f}; // the current pass's camera → world
+    bool worldPass = false;             // the pass draws a World: a node's world transform is M_ow
+    const TextureCube* excludedCube = nullptr; // a cube pass: meshes sampling it are not drawn
+    std::uint64_t cubeFaces = 0;        // faces rendered by the current render call
 
     int samples() const noexcept { return (hints & ANTIALIAS) ? rast::MAX_SAMPLES : 1; }
     int colorBpp() const noexcept { return target->getFormat() == Image2D::RGBA ? 4 : 3; }
@@ -107,6 +123,22 @@ struct Graphics3D::Impl {
                        const Fog* sceneFog);
     void prepareQueue(FramePlan& plan, const std::vector<render::CollectedLight>& lights,
                       const glm::mat4& projection, const Fog* sceneFog);
+    /// Projector matrices into `c` and the bump colours (returned; null: none) of the
+    /// units of `app` that have them.
+    const std::vector<float>* applyFrameTextures(render::CompiledAppearance& c, const Appearance& app,
+                                                 const VertexBuffer& vb, const render::VertexStreams& vs,
+                                                 const IndexBuffer& ib, const glm::mat4& modelView,
+                                                 const Node* node);
+    /// The stale rendered cubes among `cubes` (RenderedCubes.h), before the main pass.
+    void renderCubes(World& world, const Camera& viewer, const std::vector<TextureCube*>& cubes);
+    void renderCube(World& world, TextureCube& cube, const glm::vec3& eye);
+    /// Starts a render call's per-frame texture state.
+    void beginCall(const glm::mat4& camToWorld, bool world) {
+        frameCameraToWorld = camToWorld;
+        worldPass = world;
+        cubeFaces = 0;
+        bump.beginFrame();
+    }
     void execute(FramePlan& plan);
     /// The traversal's counters into stats (after execute); `deformedBefore` is the
     /// Deformer's count when the queue was built.
@@ -114,6 +146,11 @@ struct Graphics3D::Impl {
         stats.nodesVisited = queue.counters().nodesVisited;
         stats.nodesCulled = queue.counters().nodesCulled;
         stats.meshesDeformed = deformer.recomputations() - deformedBefore;
+    }
+    /// The per-frame texture counters into stats; `bumpBefore` as at the call's start.
+    void countFrameTextures(std::uint64_t bumpBefore) {
+        stats.bumpColorsComputed = bump.computations() - bumpBefore;
+        stats.cubeFacesRendered = cubeFaces;
     }
     void drawBackgroundImage(const Background& bg, const rast::Surfaces& surfaces);
 };
@@ -245,6 +282,7 @@ void Graphics3D::Impl::prepare(FramePlan& plan, const VertexBuffer& vb, const re
         if (l.scope & scope) inScope.push_back(&l);
 
     render::CompiledAppearance c = render::compileAppearance(app, inScope, sceneFog, quality, geometry);
+    const std::vector<float>* bumpColors = applyFrameTextures(c, app, vb, vs, ib, modelView, record.node);
     PreparedDraw& draw = plan.draws.emplace_back();
     rast::DrawCommand& cmd = draw.command;
     cmd.state = c.state;
@@ -262,20 +300,23 @@ void Graphics3D::Impl::prepare(FramePlan& plan, const VertexBuffer& vb, const re
     in.vertexCount = vs.vertexCount;
     in.position = {vs.positions.data(), vs.positionComponents, 0};
     if (!vs.normals.empty()) in.normal = {vs.normals.data(), 3, 0};
-    if (!vs.colors.empty()) {
+    // The colour stream: the vertex colours, or a bump light's (RGBA).
+    const std::vector<float>& colors = bumpColors ? *bumpColors : vs.colors;
+    const int colorComponents = bumpColors ? 4 : vs.colorComponents;
+    if (!colors.empty()) {
         if (alphaFactor != 1.0f) {
             draw.vertexData.resize(static_cast<std::size_t>(vs.vertexCount) * 4);
             for (int v = 0; v < vs.vertexCount; ++v) {
                 for (int k = 0; k < 4; ++k) {
-                    const float x = k < vs.colorComponents
-                                        ? vs.colors[static_cast<std::size_t>(v * vs.colorComponents + k)]
+                    const float x = k < colorComponents
+                                        ? colors[static_cast<std::size_t>(v * colorComponents + k)]
                                         : 1.0f;
                     draw.vertexData[static_cast<std::size_t>(v * 4 + k)] = k == 3 ? x * alphaFactor : x;
                 }
             }
             in.color = {draw.vertexData.data(), 4, 0};
         } else {
-            in.color = {vs.colors.data(), vs.colorComponents, 0};
+            in.color = {colors.data(), colorComponents, 0};
         }
     }
     for (int unit = 0; unit < rast::MAX_TEXTURE_UNITS; ++unit) {
@@ -305,6 +346,7 @@ void Graphics3D::Impl::prepareQueue(FramePlan& plan, const std::vector<render::C
             continue;
         }
         const Mesh& mesh = *item.mesh;
+        if (excludedCube && render::samplesCube(*mesh.getAppearance(item.submesh), excludedCube)) continue;
         DrawRecord record;
         record.node = item.mesh;
         record.submesh = item.submesh;
@@ -312,6 +354,113 @@ void Graphics3D::Impl::prepareQueue(FramePlan& plan, const std::vector<render::C
         prepare(plan, *mesh.getVertexBuffer(), deformer.streams(mesh, geometry), *mesh.getIndexBuffer(item.submesh),
                 *mesh.getAppearance(item.submesh), item.modelView, item.alphaFactor, item.scope, lights, projection,
                 sceneFog, record);
+    }
+}
+
+const std::vector<float>* Graphics3D::Impl::applyFrameTextures(render::CompiledAppearance& c, const Appearance& app,
+                                                             const VertexBuffer& vb, const render::VertexStreams& vs,
+                                                             const IndexBuffer& ib, const glm::mat4& modelView,
+                                                             const Node* node) {
+    const std::vector<float>* colors = nullptr;
+    for (int unit = 0; unit < Appearance::MAX_TEXTURE_UNITS; ++unit) {
+        const Texture* t = app.getTexture(unit).get();
+        if (!t || (!t->getProjector() && !t->getBumpLight())) continue;
+        const auto u = static_cast<std::size_t>(unit);
+        rast::TextureUnitState& ts = c.state.textureUnits[u];
+        if (!ts.enabled) continue;
+        // M_ow exactly from the node in a World pass (so a moving camera leaves the
+        // bump cache's light vector bit-identical), else through the camera.
+        const glm::mat4 objectToWorld =
+            worldPass && node ? node->getWorldTransform() : frameCameraToWorld * modelView;
+        if (const Camera* projector = t->getProjector()) {
+            const auto matrix = render::projectorMatrix(*projector, objectToWorld);
+            if (!matrix) {
+                ts.enabled = false; // a singular projector: documented in Texture.h
+                continue;
+            }
+            // The object-space position (x, y, z, 1), as POSITION generates it.
+            ts.texGen = rast::TexGenMode::ObjectLinear;
+            c.uniforms.texGenPlanes[u] = {rast::Vec4{1, 0, 0, 0}, rast::Vec4{0, 1, 0, 0}, rast::Vec4{0, 0, 1, 0},
+                                          rast::Vec4{0, 0, 0, 1}};
+            c.uniforms.textureMatrices[u] = toRast(*matrix);
+            ts.projectiveClip = true;
+        }
+        if (const Light* light = t->getBumpLight(); light && !colors) {
+            const float det = glm::determinant(objectToWorld);
+            if (!(std::isfinite(det) && det != 0.0f)) continue; // no object space: the vertex colours stay
+            const glm::vec4 l = render::bumpLightInObjectSpace(*light, glm::inverse(objectToWorld));
+            colors = &bump.colors(vs, ib, c.coordSet[u], l, vb.getDefaultColor().a);
+        }
+    }
+    return colors;
+}
+
+void Graphics3D::Impl::renderCubes(World& world, const Camera& viewer, const std::vector<TextureCube*>& cubes) {
+    cubeState.collectGarbage();
+    const render::SceneSignature signature = render::sceneSignature(world, &viewer);
+    for (TextureCube* cube : cubes) {
+        const glm::vec4 p = cube->getRenderViewpoint()->getWorldTransform()[3];
+        const glm::vec3 eye = glm::vec3(p) / p.w;
+        if (!cubeState.stale(*cube, signature, eye)) continue;
+        renderCube(world, *cube, eye);
+        cubeState.rendered(*cube, signature, eye);
+        cubeFaces += 6;
+    }
+}
+
+void Graphics3D::Impl::renderCube(World& world, TextureCube& cube, const glm::vec3& eye) {
+    // The six passes run the main pipeline on the face images; what the main pass
+    // uses is set aside and restored (also when a pass throws).
+    struct Saved {
+        Impl& d;
+        Image2D* target;
+        rast::Viewport viewport;
+        int hints;
+        bool depthEnabled;
+        DrawRecorder* recorder;
+        glm::mat4 cameraToWorld;
+        ~Saved() {
+            d.target = target;
+            d.viewport = viewport;
+            d.hints = hints;
+            d.depthEnabled = depthEnabled;
+            d.recorder = recorder;
+            d.frameCameraToWorld = cameraToWorld;
+            d.excludedCube = nullptr;
+            std::swap(d.planes, d.cubePlanes);
+            std::swap(d.queue, d.cubeQueue);
+        }
+    } saved{*this, target, viewport, hints, depthEnabled, recorder, frameCameraToWorld};
+    std::swap(planes, cubePlanes);
+    std::swap(queue, cubeQueue);
+    const int size = cube.getSize();
+    planes.reset(size, size, 1, 3);
+    viewport = {0, 0, size, size, 0.0f, 1.0f};
+    hints = 0;
+    depthEnabled = true;
+    recorder = nullptr; // a recorder sees the frames it asked for, not these
+    excludedCube = &cube;
+    Camera lens;
+    lens.setPerspective(90.0f, 1.0f, cube.getRenderNear(), cube.getRenderFar());
+    const glm::mat4 projection = lens.getProjection(1.0f);
+    for (int f = 0; f < 6; ++f) {
+        Image2D& face = *cube.getFace(static_cast<TextureCube::Face>(f));
+        target = &face;
+        const glm::mat4 view = render::cubeFaceView(f, eye);
+        frameCameraToWorld = glm::inverse(view);
+        FramePlan plan;
+        planClears(plan, world.getBackground().get(), true);
+        const auto lights = render::collectLights(world, view);
+        queue.build(world, view, false, projection, deformer, geometry, {quality.culling, quality.sortOpaque, -1});
+        prepareQueue(plan, lights, projection, world.getFog().get());
+        execute(plan);
+        // The picture's rows run top-down, GL's faces bottom-up (t = 0 first).
+        std::vector<std::uint8_t>& px = face.editPixels();
+        const std::size_t row = static_cast<std::size_t>(size) * 3;
+        for (int y = 0; y < size / 2; ++y)
+            std::swap_ranges(px.begin() + static_cast<std::ptrdiff_t>(static_cast<std::size_t>(y) * row),
+                             px.begin() + static_cast<std::ptrdiff_t>(static_cast<std::size_t>(y + 1) * row),
+                             px.begin() + static_cast<std::ptrdiff_t>(static_cast<std::size_t>(size - 1 - y) * row));
     }
 }
 
@@ -561,6 +710,7 @@ void Graphics3D::clear(const Background* bg) {
     FramePlan plan;
     planClears(plan, bg, d.depthEnabled);
     d.execute(plan);
+    d.stats.bumpColorsComputed = d.stats.cubeFacesRendered = 0;
 }
 
 void Graphics3D::render(World& world) {
@@ -579,13 +729,19 @@ void Graphics3D::render(World& world) {
 
     d.geometry.collectGarbage();
     d.deformer.collectGarbage();
-    const std::uint64_t deformed = d.deformer.recomputations();
+    const std::uint64_t deformed = d.deformer.recomputations(), bumped = d.bump.computations();
+    d.beginCall(camera->getWorldTransform(), true);
     const auto lights = render::collectLights(world, view);
     d.queue.build(world, view, false, projection, d.deformer, d.geometry,
                   {d.quality.culling, d.quality.sortOpaque, camera->getScope()});
+    if (const auto cubes = render::renderedCubesOf(d.queue); !cubes.empty()) {
+        d.renderCubes(world, *camera, cubes);
+        d.frameCameraToWorld = camera->getWorldTransform();
+    }
     d.prepareQueue(plan, lights, projection, world.getFog().get());
     d.execute(plan);
     d.countQueue(deformed);
+    d.countFrameTextures(bumped);
 }
 
 void Graphics3D::render(Node& node, const Transform& transform) {
@@ -600,13 +756,15 @@ void Graphics3D::render(Node& node, const Transform& transform) {
     FramePlan plan;
     d.geometry.collectGarbage();
     d.deformer.collectGarbage();
-    const std::uint64_t deformed = d.deformer.recomputations();
+    const std::uint64_t deformed = d.deformer.recomputations(), bumped = d.bump.computations();
+    d.beginCall(d.cameraToWorld, false);
     const auto lights = d.immediateLights(view);
     d.queue.build(node, view * transform.matrix(), true, projection, d.deformer, d.geometry,
                   {d.quality.culling, d.quality.sortOpaque, d.camera->getScope()});
     d.prepareQueue(plan, lights, projection, nullptr);
     d.execute(plan);
     d.countQueue(deformed);
+    d.countFrameTextures(bumped);
 }
 
 void Graphics3D::render(const VertexBuffer& vertices, const IndexBuffer& triangles, const Appearance& appearance,
@@ -621,11 +779,14 @@ void Graphics3D::render(const VertexBuffer& vertices, const IndexBuffer& triangl
     const glm::mat4 view = d.viewFrom(d.cameraToWorld, call);
     const glm::mat4 projection = d.projectionOf(*d.camera);
     FramePlan plan;
+    const std::uint64_t bumped = d.bump.computations();
+    d.beginCall(d.cameraToWorld, false);
     const auto lights = d.immediateLights(view);
     d.prepare(plan, vertices, d.geometry.streams(vertices), triangles, appearance, view * transform.matrix(), 1.0f,
               scope, lights, projection, nullptr, DrawRecord{});
     d.execute(plan);
     d.stats.nodesVisited = d.stats.nodesCulled = d.stats.meshesDeformed = 0;
+    d.countFrameTextures(bumped);
 }
 
 } // namespace tessera

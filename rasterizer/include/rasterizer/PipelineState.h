@@ -146,6 +146,11 @@ struct TextureUnitState {
     /// points replace this unit's (s, t) by the sprite coordinates (0 → 1 across
     /// the square, t = 0 on the top row; see src/primitive/PointLineSetup.h).
     bool coordReplace = false;
+    /// Projective clip (Tessera, for projected textures): a 2D unit's texel is
+    /// (0, 0, 0, 0) — then read through the texture's base format as any texel —
+    /// where the fragment's interpolated q ≤ 0, i.e. behind the projector, instead
+    /// of the texture sampled at (s/q, t/q). Ignored by cube maps.
+    bool projectiveClip = false;
 };
 
 struct PipelineState {

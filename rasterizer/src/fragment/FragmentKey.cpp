@@ -85,6 +85,8 @@ FragmentKey makeFragmentKey(const DrawState& ds, const Surfaces& target) noexcep
                 const TextureUnitState& unit = st.textureUnits[static_cast<std::size_t>(u)];
                 k.texEnv[u] = u8(unit.envMode);
                 k.texTarget[u] = u8(unit.target);
+                if (unit.projectiveClip && unit.target == TexTarget::Texture2D)
+                    k.texQClip = static_cast<std::uint8_t>(k.texQClip | (1u << u));
                 if (unit.envMode == TexEnvMode::Combine) {
                     foldCombine(unit.combineRgb, false, k.combine[u]);
                     if (unit.combineRgb.func != CombineFunc::Dot3Rgba)
@@ -148,7 +150,7 @@ std::string stageList(const FragmentKey& k) {
     if (k.perPixelLighting) s += " lighting";
     for (int u = 0; u < MAX_TEXTURE_UNITS; ++u)
         if (k.textured(u)) {
-            s += " texture" + std::to_string(u) + (k.cube(u) ? ":cube:" : ":") + ENV[k.texEnv[u]];
+            s += " texture" + std::to_string(u) + (k.cube(u) ? ":cube:" : k.qClip(u) ? ":qclip:" : ":") + ENV[k.texEnv[u]];
             if (k.texEnv[u] == static_cast<std::uint8_t>(TexEnvMode::Combine)) {
                 s += std::string("(") + COMBINE[k.combine[u][0]];
                 if (k.combine[u][8] != FragmentKey::NONE) s += std::string(",") + COMBINE[k.combine[u][8]];

@@ -60,6 +60,7 @@ struct FragmentKey {
         {NONE, NONE, NONE, NONE, NONE, NONE, NONE, NONE, NONE, NONE, NONE, NONE, NONE, NONE, NONE, NONE},
         {NONE, NONE, NONE, NONE, NONE, NONE, NONE, NONE, NONE, NONE, NONE, NONE, NONE, NONE, NONE, NONE},
         {NONE, NONE, NONE, NONE, NONE, NONE, NONE, NONE, NONE, NONE, NONE, NONE, NONE, NONE, NONE, NONE}};
+    std::uint8_t texQClip = 0;        ///< bit u: 2D unit u's texel is 0 where q ≤ 0 (TextureUnitState::projectiveClip)
     bool perPixelLighting = false;    ///< the lighting equation per fragment
     std::uint8_t fog = 0;             ///< FogMode (None = 0)
     std::uint8_t fogSource = 0;       ///< FogSource: where the fog distance or factor comes from
@@ -85,6 +86,7 @@ struct FragmentKey {
     bool blending() const noexcept { return blend[4] != NONE; }
     bool textured(int unit) const noexcept { return texEnv[unit] != NONE; }
     bool cube(int unit) const noexcept { return texTarget[unit] == static_cast<std::uint8_t>(TexTarget::CubeMap); }
+    bool qClip(int unit) const noexcept { return (texQClip >> unit) & 1u; }
     bool depthTest() const noexcept { return depthFunc != NONE; }
     bool alphaTest() const noexcept { return alphaFunc != NONE; }
     bool logic() const noexcept { return logicOp != NONE; }
@@ -100,7 +102,8 @@ FragmentKey makeFragmentKey(const DrawState& ds, const Surfaces& target) noexcep
 
 /// Stages a program with this key runs, in pipeline order, e.g.
 /// "interpolate texture0:modulate alphatest depth depthwrite blend colorwrite:rgba8";
-/// a cube-map unit reads "texture1:cube:modulate", a combine unit
+/// a cube-map unit reads "texture1:cube:modulate", a projectively clipped one
+/// "texture0:qclip:modulate", a combine unit
 /// "texture0:combine(dot3rgb,replace)" (RGB, alpha function; DOT3_RGBA alone: "combine(dot3rgba)").
 std::string stageList(const FragmentKey& k);
 

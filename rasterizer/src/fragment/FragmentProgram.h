@@ -69,6 +69,7 @@ struct GenericSpec {
     static bool textured(const FragmentKey& k, int u) noexcept { return k.textured(u); }
     static TexEnvMode envMode(const FragmentKey& k, int u) noexcept { return static_cast<TexEnvMode>(k.texEnv[u]); }
     static bool cube(const FragmentKey& k, int u) noexcept { return k.cube(u); }
+    static bool qClip(const FragmentKey& k, int u) noexcept { return k.qClip(u); }
     static FogMode fog(const FragmentKey& k) noexcept { return static_cast<FogMode>(k.fog); }
     static FogSource fogSource(const FragmentKey& k) noexcept { return static_cast<FogSource>(k.fogSource); }
     static bool perPixelLighting(const FragmentKey& k) noexcept { return k.perPixelLighting; }
@@ -140,6 +141,7 @@ inline void shadeQuad(const SetupTriangle& tri, const DrawState& ds, const Surfa
     // of the top-left pixel's row and column, as GPUs do.) A cube map's
     // (s, t, r) is the direction, not divided by q (computeCubeLod for λ).
     float texS[MAX_TEXTURE_UNITS][4], texT[MAX_TEXTURE_UNITS][4], texR[MAX_TEXTURE_UNITS][4], lod[MAX_TEXTURE_UNITS];
+    bool behind[MAX_TEXTURE_UNITS][4] = {}; // projective clip: q ≤ 0 (TextureUnitState::projectiveClip)
     for (int u = 0; u < MAX_TEXTURE_UNITS; ++u) {
         if (!Spec::textured(key, u)) continue;
         const int off = ds.texOffset[u];
@@ -155,6 +157,7 @@ inline void shadeQuad(const SetupTriangle& tri, const DrawState& ds, const Surfa
         }
         for (int p = 0; p < 4; ++p) {
             const float q = var[p][off + 2];
+            if (Spec::qClip(key, u)) behind[u][p] = !(q > 0.0f);
             const float iq = 1.0f / q;
             texS[u][p] = var[p][off] * iq;
             texT[u][p] = var[p][off + 1] * iq;
@@ -202,6 +205,8 @@ inline void shadeQuad(const SetupTriangle& tri, const DrawState& ds, const Surfa
                 float texel[4];
                 if (Spec::cube(key, u)) {
                     sampleCube(*ds.textures[u], unit, texS[u][p], texT[u][p], texR[u][p], lod[u], texel);
+                } else if (Spec::qClip(key, u) && behind[u][p]) {
+                    for (float& v : texel) v = 0.0f;
                 } else {
                     sampleTexture(*ds.textures[u], unit, texS[u][p], texT[u][p], lod[u], texel);
                 }

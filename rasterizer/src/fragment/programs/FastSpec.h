@@ -14,7 +14,7 @@ namespace tessera::rast {
 
 /// One sample per pixel; smooth, perspective-correct, no fog, alpha test, stencil,
 /// dither or logic op, every channel of format F written; `Textured`: unit 0
-/// alone, 2D, MODULATE (never a cube map or GL_COMBINE).
+/// alone, 2D, MODULATE (never a cube map, GL_COMBINE or a projective clip).
 template <ColorFormat F, bool Textured, bool DepthTest, bool DepthWrite, bool Blend>
 struct FastSpec {
     static constexpr ColorFormat format(const FragmentKey&) noexcept { return F; }
@@ -25,6 +25,7 @@ struct FastSpec {
     static constexpr bool textured(const FragmentKey&, int u) noexcept { return Textured && u == 0; }
     static constexpr TexEnvMode envMode(const FragmentKey&, int) noexcept { return TexEnvMode::Modulate; }
     static constexpr bool cube(const FragmentKey&, int) noexcept { return false; }
+    static constexpr bool qClip(const FragmentKey&, int) noexcept { return false; }
     static constexpr FogMode fog(const FragmentKey&) noexcept { return FogMode::None; }
     static constexpr FogSource fogSource(const FragmentKey&) noexcept { return FogSource::EyeZ; }
     static constexpr bool perPixelLighting(const FragmentKey&) noexcept { return false; }
@@ -50,7 +51,7 @@ struct FastSpec {
         if (k.colorFormat != static_cast<std::uint8_t>(F) || k.colorMask != all || k.dither || k.samples != 1)
             return false;
         if (!k.color || !k.smooth || !k.perspective || k.fog != 0 || k.alphaTest() || k.stencil || k.logic() ||
-            k.perPixelLighting)
+            k.perPixelLighting || k.texQClip != 0)
             return false;
         for (int u = 0; u < MAX_TEXTURE_UNITS; ++u)
             if (k.textured(u) != textured(k, u)) return false;
