@@ -19,7 +19,8 @@
 //     its function does not read are NONE, the alpha combiner is NONE with
 //     DOT3_RGBA (but for its scale), alpha-combiner colour operands read as the alpha ones and a
 //     DOT3 alpha function as REPLACE, a scale other than 2 or 4 is 1 (TexEnv.h).
-//     Texture generation is vertex work and not in the key; the target is.
+//     Texture generation is vertex work and not in the key; the target is, and
+//     the projective clip (texQClip) for 2D units only (cube maps ignore q).
 //
 // The key selects the fragment program (ProgramCache) and names its stages.
 #pragma once
