@@ -1,7 +1,7 @@
 # Render tests: whole scenes through every layer (loader → engine → rasterizer),
 # compared with goldens in tests/golden/ (256×256).
 add_executable(render_tests SceneRenderTest.cpp BackgroundTest.cpp LightScopeTest.cpp FrameCompilerTest.cpp
-  Graphics3DModesTest.cpp DeformedAndSpriteTest.cpp EngineTexturingTest.cpp
+  Graphics3DModesTest.cpp DeformedAndSpriteTest.cpp EngineTexturingTest.cpp PointsLinesTest.cpp
   ProjectorTest.cpp BumpLightTest.cpp RenderedCubeTest.cpp
   SceneBuilders.h)
 target_link_libraries(render_tests PRIVATE tessera::loaders tessera_test_support tessera_test_main)

@@ -32,7 +32,8 @@ public:
     // Picking (M3G 1.1; defined in src/pick/GroupPick.cpp, rules in src/pick/Picker.h):
     // the closest Mesh triangle of this group's subtree that the ray meets, among
     // the nodes whose scope & `scope` ≠ 0 and whose path up to this group (this
-    // group included) is picking enabled, honouring each submesh's culling. On a hit
+    // group included) is picking enabled, honouring each submesh's culling (submeshes
+    // of IndexBuffer::LINES or POINTS are never hit: they have no area). On a hit
     // returns true and fills `ri` (which may be null); on a miss returns false and
     // leaves `ri` unchanged.
 

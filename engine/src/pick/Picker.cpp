@@ -97,7 +97,9 @@ void Picker::pickMesh(const Mesh& mesh, Node& node, const glm::dmat4& toGroup) {
         const auto& app = mesh.getAppearance(s);
         if (!app) continue; // not drawn, not picked
         const Sides sides = sidesOf(*app, mirrored_);
-        const auto& idx = mesh.getIndexBuffer(s)->indices();
+        const IndexBuffer& ib = *mesh.getIndexBuffer(s);
+        if (ib.getPrimitiveType() != IndexBuffer::TRIANGLES) continue; // points and lines have no area to hit
+        const auto& idx = ib.indices();
         for (std::size_t k = 0; k + 2 < idx.size(); k += 3) {
             const std::uint32_t a = idx[k], b = idx[k + 1], c = idx[k + 2];
             if (a >= count || b >= count || c >= count) continue; // buffer shrank after construction

@@ -328,7 +328,10 @@ void Graphics3D::Impl::prepare(FramePlan& plan, const VertexBuffer& vb, const re
         in.texCoords[static_cast<std::size_t>(unit)] = {vs.texCoords[static_cast<std::size_t>(set)].data(),
                                                         vs.texCoordComponents[static_cast<std::size_t>(set)], 0};
     }
-    cmd.primitive = rast::Primitive::Triangles;
+    // The IndexBuffer's primitive type, as lists (strips and loops are expanded).
+    cmd.primitive = ib.getPrimitiveType() == IndexBuffer::LINES    ? rast::Primitive::Lines
+                    : ib.getPrimitiveType() == IndexBuffer::POINTS ? rast::Primitive::Points
+                                                                   : rast::Primitive::Triangles;
     cmd.indices = ib.indices().data();
     cmd.indexCount = ib.getIndexCount();
     if (!depthEnabled) { cmd.state.depthTest = false; cmd.state.depthWrite = false; }
