@@ -16,13 +16,23 @@ add_library(tessera_loaders
   src/gltf/SkinBuilder.cpp
   src/gltf/MorphBuilder.cpp
   src/gltf/AnimationBuilder.cpp
+  src/gltf/DracoDecoder.cpp
+  src/gltf/MeshoptDecoder.cpp
+  src/gltf/Instancing.cpp
+  src/gltf/LinePrimitives.cpp
+  src/gltf/TinyGltfInput.cpp
 )
 add_library(tessera::loaders ALIAS tessera_loaders)
+# Compressed mesh data (KHR_draco_mesh_compression, EXT_meshopt_compression):
+# Debian's libdraco-dev and libmeshoptimizer-dev ship CMake configs. Private:
+# no loader header names their types.
+find_package(draco REQUIRED CONFIG)
+find_package(meshoptimizer REQUIRED CONFIG)
 target_include_directories(tessera_loaders
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
   PRIVATE src)
 target_link_libraries(tessera_loaders PUBLIC tessera_engine
-  PRIVATE TinyGLTF::TinyGLTF OpenImageIO::OpenImageIO)
+  PRIVATE TinyGLTF::TinyGLTF OpenImageIO::OpenImageIO draco::draco meshoptimizer::meshoptimizer)
 # nlohmann::json (header-only, /usr/include) is used for the validation pass.
 set_target_properties(tessera_loaders PROPERTIES EXPORT_NAME loaders)
 tessera_set_warnings(tessera_loaders)

@@ -8,6 +8,7 @@ packages=(
   build-essential g++ cmake ninja-build pkg-config
   libtinygltf-dev nlohmann-json3-dev libglm-dev libopenimageio-dev catch2
   libosmesa6-dev
+  libdraco-dev libmeshoptimizer-dev
 )
 
 missing=()

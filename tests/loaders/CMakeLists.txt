@@ -9,8 +9,15 @@ add_executable(loaders_tests
   GltfMorphTest.cpp
   GltfAnimationTest.cpp
   AnimationCliTest.cpp
+  GltfDracoTest.cpp
+  GltfMeshoptTest.cpp
+  GltfInstancingTest.cpp
+  GltfPrimitiveModesTest.cpp
 )
-target_link_libraries(loaders_tests PRIVATE tessera::loaders tessera_test_main)
+# meshoptimizer's encoder builds the EXT_meshopt_compression test files.
+find_package(meshoptimizer REQUIRED CONFIG)
+target_link_libraries(loaders_tests PRIVATE tessera::loaders tessera_test_main tessera_test_support
+  meshoptimizer::meshoptimizer)
 target_compile_definitions(loaders_tests PRIVATE
   TESSERA_GLTF_CORPUS_DIR="${TESSERA_GLTF_CORPUS_DIR}"
   TESSERA_LOADERS_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"

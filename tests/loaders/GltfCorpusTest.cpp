@@ -32,8 +32,7 @@ TEST_CASE("GltfCorpus: Khronos samples import or fail cleanly", "[loaders][corpu
             ++refused;
             const auto rel = std::filesystem::relative(f, root).string();
             // Only the required extensions the slice lacks may refuse a sample model.
-            const bool expected = rel.find("Draco") != std::string::npos ||
-                                  rel.find("Iridescence") != std::string::npos;
+            const bool expected = rel.find("Iridescence") != std::string::npos;
             if (!expected) WARN("refused: " << e.what());
         } catch (const std::exception& e) {
             FAIL_CHECK("not an ImportError: " << e.what());

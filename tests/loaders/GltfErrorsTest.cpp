@@ -42,7 +42,7 @@ const ErrorRow ERROR_ROWS[] = {
      "count 1000000000 needs 12000000000 bytes of bufferView 1, which has 36"},
     {"node_cycle.gltf", Kind::Malformed, "/nodes/1/children/0", "node 0 is its own ancestor (a cycle)"},
     {"unsupported_extension.gltf", Kind::UnsupportedRequiredExtension, "/extensionsRequired/0",
-     "required extension 'KHR_draco_mesh_compression' is not supported"},
+     "required extension 'KHR_texture_basisu' is not supported"},
 };
 // clang-format on
 

@@ -147,16 +147,20 @@ TEST_CASE("GltfImporter: MultipleScenes honours scene and the option", "[loaders
     CHECK_THROWS_AS(importGltf(file, o), tessera::loaders::ImportError);
 }
 
-TEST_CASE("GltfImporter: strips and fans with GL winding, lines skipped", "[loaders][gltf]") {
+TEST_CASE("GltfImporter: strips and fans with GL winding, lines as segments", "[loaders][gltf]") {
     auto r = importGltf(data("strip_fan.gltf"));
     auto c = collect(*r.world);
-    REQUIRE(c.meshes.size() == 2);
+    REQUIRE(c.meshes.size() == 3);
     // GL strip: odd triangles swap their first two vertices; the provoking vertex stays last.
     CHECK(c.meshes[0]->getIndexBuffer(0)->indices() == std::vector<std::uint32_t>{0, 1, 2, 2, 1, 3, 2, 3, 4});
     CHECK(c.meshes[1]->getIndexBuffer(0)->indices() == std::vector<std::uint32_t>{0, 1, 2, 0, 2, 3, 0, 3, 4});
+    // LINES over 5 vertices: segments (0, 1) and (2, 3); vertex 4 has no partner.
+    CHECK(c.meshes[2]->getIndexBuffer(0)->getPrimitiveType() == tessera::IndexBuffer::LINES);
+    CHECK(c.meshes[2]->getIndexBuffer(0)->indices() == std::vector<std::uint32_t>{0, 1, 2, 3});
     bool warned = false;
     for (const auto& w : r.diagnostics.warnings)
-        if (w.jsonPath == "/meshes/0/primitives/2/mode" && w.message == "LINES primitives are not supported yet; skipped")
+        if (w.jsonPath == "/meshes/0/primitives/2" &&
+            w.message == "LINES with 5 vertices: the last unpaired vertex is ignored")
             warned = true;
     CHECK(warned);
 }

@@ -40,6 +40,7 @@ struct ImportOptions {
     std::int64_t maxTotalBytes = 4LL << 30;    ///< all buffers and images together
     std::int64_t maxVertices = 1LL << 24;      ///< per accessor
     int maxNodeDepth = 1024;                   ///< deeper hierarchies are refused
+    std::int64_t maxInstances = 1LL << 16;     ///< EXT_mesh_gpu_instancing instances, all nodes together
 };
 
 struct ImportResult {

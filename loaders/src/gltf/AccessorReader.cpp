@@ -80,6 +80,14 @@ const std::uint8_t* viewBytes(const Context& ctx, int view, std::size_t offset, 
     if (view < 0 || std::size_t(view) >= m.bufferViews.size())
         ctx.fail(Kind::Malformed, path, "bufferView " + std::to_string(view) + " does not exist");
     const auto& bv = m.bufferViews[std::size_t(view)];
+    if (auto it = ctx.decodedViews.find(view); it != ctx.decodedViews.end()) {
+        // EXT_meshopt_compression: the decoded bytes stand for the whole view.
+        if (offset > it->second.size() || needed > it->second.size() - offset)
+            ctx.fail(Kind::Malformed, path,
+                     "data out of range of decoded bufferView " + std::to_string(view) + " (" +
+                         std::to_string(it->second.size()) + " bytes)");
+        return it->second.data() + offset;
+    }
     if (bv.buffer < 0 || std::size_t(bv.buffer) >= m.buffers.size())
         ctx.fail(Kind::Malformed, path, "buffer " + std::to_string(bv.buffer) + " does not exist");
     const auto& data = m.buffers[std::size_t(bv.buffer)].data;
@@ -92,6 +100,13 @@ const std::uint8_t* viewBytes(const Context& ctx, int view, std::size_t offset, 
 }
 
 } // namespace
+
+std::span<const std::uint8_t> bufferViewBytes(const Context& ctx, int view, const std::string& path) {
+    if (view < 0 || std::size_t(view) >= ctx.model.bufferViews.size())
+        ctx.fail(Kind::Malformed, path, "bufferView " + std::to_string(view) + " does not exist");
+    const std::size_t length = ctx.model.bufferViews[std::size_t(view)].byteLength;
+    return {viewBytes(ctx, view, 0, length, path), length};
+}
 
 AccessorData readAccessor(const Context& ctx, int index) {
     const std::string path = pointer("/accessors", index);
@@ -108,7 +123,10 @@ AccessorData readAccessor(const Context& ctx, int index) {
         ctx.fail(Kind::Malformed, path, "invalid type or count");
     const std::size_t element = out.elementSize();
     out.bytes.assign(out.count * element, 0); // validated: count × element ≤ the bufferView
-    if (a.bufferView >= 0) {
+    if (auto it = ctx.decodedAccessors.find(index); it != ctx.decodedAccessors.end()) {
+        // KHR_draco_mesh_compression: DracoDecoder made exactly count × element bytes.
+        std::memcpy(out.bytes.data(), it->second.data(), std::min(out.bytes.size(), it->second.size()));
+    } else if (a.bufferView >= 0) {
         const auto& bv = ctx.model.bufferViews[std::size_t(a.bufferView)];
         const std::size_t stride = bv.byteStride ? bv.byteStride : element;
         const std::size_t needed = stride * (out.count - 1) + element;

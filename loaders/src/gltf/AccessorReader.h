@@ -7,6 +7,7 @@
 #include "GltfContext.h"
 
 #include <cstdint>
+#include <span>
 #include <vector>
 
 namespace tessera::loaders::gltf {
@@ -30,6 +31,10 @@ struct AccessorData {
 /// Reads accessor `index` (validated by GltfValidate); `usagePath` names where it
 /// is used, for errors found only now (sparse indices).
 AccessorData readAccessor(const Context& ctx, int index);
+
+/// The whole of bufferView `view` (its EXT_meshopt_compression bytes when it has
+/// them), checked against its buffer's data; errors name `path`.
+std::span<const std::uint8_t> bufferViewBytes(const Context& ctx, int view, const std::string& path);
 
 /// Reads an index accessor: every index must be < vertexCount, else Malformed
 /// at `primitivePath`/indices naming the accessor.

@@ -79,6 +79,11 @@ struct Context {
     /// An error raised inside a tinygltf callback, rethrown once tinygltf returns.
     std::optional<ImportError> deferred;
 
+    // Decode phase (MeshoptDecoder.cpp, DracoDecoder.cpp): data that replaces what
+    // the buffers hold; AccessorReader reads it instead of the buffers.
+    std::map<int, std::vector<std::uint8_t>> decodedViews;     ///< bufferView → EXT_meshopt_compression bytes
+    std::map<int, std::vector<std::uint8_t>> decodedAccessors; ///< accessor → tight elements (Draco)
+
     [[noreturn]] void fail(Kind kind, const std::string& jsonPath, const std::string& problem) const {
         throw ImportError(kind, name, jsonPath, problem);
     }

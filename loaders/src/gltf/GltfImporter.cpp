@@ -4,7 +4,10 @@
 // image decode going through our callbacks; the builder makes the World.
 #include <loaders/GltfImporter.h>
 
+#include "DracoDecoder.h"
 #include "GltfContext.h"
+#include "MeshoptDecoder.h"
+#include "TinyGltfInput.h"
 
 #include <new>
 #include <system_error>
@@ -26,7 +29,11 @@ ImportResult importGltf(const std::filesystem::path& file, const ImportOptions& 
     try {
         gltf::readAssetFile(ctx);
         gltf::validate(ctx);
+        gltf::rewriteForTinyGltf(ctx);
         gltf::parseWithTinyGltf(ctx);
+        gltf::restoreIndices(ctx);
+        gltf::decodeMeshoptViews(ctx);
+        gltf::decodeDracoPrimitives(ctx);
         ImportResult result = gltf::buildScene(ctx);
         result.diagnostics = std::move(diagnostics);
         return result;

@@ -10,6 +10,7 @@
 #include "GltfContext.h"
 #include "MorphBuilder.h"
 #include "SkinBuilder.h"
+#include "MeshoptDecoder.h"
 
 #include <cmath>
 #include <set>
@@ -22,7 +23,8 @@ namespace fs = std::filesystem;
 bool isSupportedExtension(const std::string& name) {
     static const std::set<std::string> supported = {
         "KHR_lights_punctual", "KHR_materials_unlit", "KHR_texture_transform",
-        "KHR_mesh_quantization", "KHR_materials_emissive_strength"};
+        "KHR_mesh_quantization", "KHR_materials_emissive_strength",
+        "KHR_draco_mesh_compression", "EXT_meshopt_compression", "EXT_mesh_gpu_instancing"};
     return supported.count(name) != 0;
 }
 
@@ -312,6 +314,7 @@ private:
             if (uri && !uri->is_string()) ctx.fail(Kind::Malformed, p + "/uri", "must be a string");
             std::int64_t actual = 0;
             std::string source;
+            if (!uri && isMeshoptPlaceholder(ctx, i)) continue; // no data: its views are decoded (MeshoptDecoder)
             if (!uri) {
                 if (!(ctx.isGlb && i == 0 && ctx.hasBin)) {
                     ctx.fail(Kind::Malformed, p + "/uri",

@@ -11,6 +11,8 @@
 #include "AccessorReader.h"
 #include "AnimationBuilder.h"
 #include "GltfContext.h"
+#include "Instancing.h"
+#include "LinePrimitives.h"
 #include "MaterialMapping.h"
 #include "MorphBuilder.h"
 #include "SceneObjects.h"
@@ -158,6 +160,7 @@ private:
     std::map<std::pair<int, int>, BuiltPrimitive> primitives;
     int lightCount = 0;
     bool sawLightNode = false;
+    std::int64_t instanceBudget = ctx.options.maxInstances; // EXT_mesh_gpu_instancing, whole import
     glm::vec3 boundsMin{std::numeric_limits<float>::infinity()};
     glm::vec3 boundsMax{-std::numeric_limits<float>::infinity()};
 
@@ -188,7 +191,18 @@ private:
         const glm::mat4 world = parentWorld * local;
         const bool flip = glm::determinant(world) < 0.0f;
 
-        if (node.mesh >= 0) addMesh(*group, index, node.mesh, world, flip);
+        if (node.mesh >= 0) {
+            if (auto instances = readInstances(ctx, index, instanceBudget)) {
+                for (std::size_t i = 0; i < instances->size(); ++i) {
+                    auto instance = instanceGroup((*instances)[i], node.name, i);
+                    const glm::mat4 at = world * instance->getCompositeTransform();
+                    addMesh(*instance, index, node.mesh, at, glm::determinant(at) < 0.0f);
+                    group->addChild(instance);
+                }
+            } else {
+                addMesh(*group, index, node.mesh, world, flip);
+            }
+        }
         if (node.camera >= 0) {
             auto camera = makeCamera(node.camera);
             if (!node.name.empty()) camera->setName(node.name);
@@ -309,10 +323,6 @@ private:
         const auto& prim = ctx.model.meshes[std::size_t(meshIndex)].primitives[std::size_t(k)];
         const std::string path = pointer("/meshes", meshIndex, "primitives", k);
         const int mode = prim.mode < 0 ? 4 : prim.mode;
-        if (mode < 4) {
-            ctx.warn(path + "/mode", std::string(modeName(mode)) + " primitives are not supported yet; skipped");
-            return out;
-        }
         auto pos = prim.attributes.find("POSITION");
         if (pos == prim.attributes.end()) {
             ctx.warn(path + "/attributes", "the primitive has no POSITION; skipped");
@@ -366,8 +376,16 @@ private:
             source.resize(vertexCount);
             for (std::size_t i = 0; i < vertexCount; ++i) source[i] = std::uint32_t(i);
         }
-        std::vector<std::uint32_t> triangles;
-        if (mode == 4) {
+        std::vector<std::uint32_t> triangles; // or the point / segment list (mode < 4)
+        IndexBuffer::PrimitiveType type = IndexBuffer::TRIANGLES;
+        if (mode < 4) {
+            type = mode == 0 ? IndexBuffer::POINTS : IndexBuffer::LINES;
+            bool dropped = false;
+            triangles = pointOrLineList(mode, source, dropped);
+            if (dropped)
+                ctx.warn(path, "LINES with " + std::to_string(source.size()) +
+                                   " vertices: the last unpaired vertex is ignored");
+        } else if (mode == 4) {
             if (source.size() % 3 != 0)
                 ctx.warn(path, "TRIANGLES with " + std::to_string(source.size()) +
                                    " vertices: the last incomplete triangle is ignored");
@@ -377,13 +395,14 @@ private:
             else TriangleStripArray::appendFan(source, triangles);
         }
         if (triangles.empty()) {
-            ctx.warn(path, "the primitive has no triangles; skipped");
+            ctx.warn(path, std::string("the ") + modeName(mode) + " primitive has nothing to draw; skipped");
             return out;
         }
 
-        // Without NORMAL: flat normals, one per triangle, on un-indexed vertices.
+        // Without NORMAL: flat normals, one per triangle, on un-indexed vertices
+        // (points and lines: GL's initial current normal (0, 0, 1), below).
         std::vector<float> flatNormals;
-        if (!normals) {
+        if (!normals && type == IndexBuffer::TRIANGLES) {
             out.corners = triangles;
             positions = gather(positions, triangles);
             if (colors) colors = gather(*colors, triangles);
@@ -407,6 +426,12 @@ private:
         vb->setPositions(makeArray(positions));
         if (normals) {
             vb->setNormals(makeArray(*normals));
+        } else if (type != IndexBuffer::TRIANGLES) {
+            std::vector<float> up(positions.count * 3, 0.0f);
+            for (std::size_t i = 0; i < positions.count; ++i) up[3 * i + 2] = 1.0f;
+            auto n = std::make_shared<VertexArray>(int(positions.count), 3, VertexArray::FLOAT);
+            n->set(0, int(positions.count), std::span<const float>(up));
+            vb->setNormals(n);
         } else {
             auto n = std::make_shared<VertexArray>(int(positions.count), 3, VertexArray::FLOAT);
             n->set(0, int(positions.count), std::span<const float>(flatNormals));
@@ -435,7 +460,7 @@ private:
         for (std::size_t i = 0; i < positions.count; ++i)
             out.positions[i] = {positions.get(i, 0), positions.get(i, 1), positions.get(i, 2)};
         out.vertices = vb;
-        out.indices = std::make_shared<IndexBuffer>(std::move(triangles));
+        out.indices = std::make_shared<IndexBuffer>(type, std::move(triangles));
         out.skipped = false;
         return out;
     }

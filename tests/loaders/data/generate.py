@@ -111,8 +111,8 @@ d['nodes'] = [{"children": [1]}, {"children": [0], "mesh": 0}]
 d['scenes'] = [{"nodes": []}]
 write('node_cycle.gltf', d)
 d = tri_gltf()
-d['extensionsUsed'] = ['KHR_draco_mesh_compression']
-d['extensionsRequired'] = ['KHR_draco_mesh_compression']
+d['extensionsUsed'] = ['KHR_texture_basisu']
+d['extensionsRequired'] = ['KHR_texture_basisu']
 write('unsupported_extension.gltf', d)
 d = tri_gltf()
 d['extensionsUsed'] = ['EXT_made_up_optional', 'TESSERA_m3g']
