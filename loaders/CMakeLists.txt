@@ -21,6 +21,11 @@ add_library(tessera_loaders
   src/gltf/Instancing.cpp
   src/gltf/LinePrimitives.cpp
   src/gltf/TinyGltfInput.cpp
+  src/gltf/M3gExtension.cpp
+  src/gltf/M3gMaterial.cpp
+  src/gltf/M3gScene.cpp
+  src/gltf/ImageFormat.cpp
+  src/gltf/NodeVisibility.cpp
 )
 add_library(tessera::loaders ALIAS tessera_loaders)
 # Compressed mesh data (KHR_draco_mesh_compression, EXT_meshopt_compression):

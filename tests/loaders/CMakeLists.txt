@@ -13,6 +13,8 @@ add_executable(loaders_tests
   GltfMeshoptTest.cpp
   GltfInstancingTest.cpp
   GltfPrimitiveModesTest.cpp
+  GltfM3gTest.cpp
+  GltfM3gErrorsTest.cpp
 )
 # meshoptimizer's encoder builds the EXT_meshopt_compression test files.
 find_package(meshoptimizer REQUIRED CONFIG)

@@ -13,11 +13,16 @@
 #include <cstdint>
 #include <filesystem>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 namespace tessera::loaders::gltf {
+
+namespace m3g {
+struct Document; // M3gExtension.h
+}
 
 using json = nlohmann::json;
 using Kind = ImportError::Kind;
@@ -72,6 +77,8 @@ struct Context {
     };
     std::vector<ImageSource> imageSources;
     std::int64_t totalBytes = 0;
+    /// The TESSERA_m3g extension as read by the validate phase (M3gExtension.h).
+    std::shared_ptr<const m3g::Document> m3g;
 
     // tinygltf's model, and the images decoded by the OIIO hook.
     tinygltf::Model model;

@@ -8,9 +8,11 @@
 // checked by SceneBuilder and AccessorReader.
 #include "AnimationBuilder.h"
 #include "GltfContext.h"
-#include "MorphBuilder.h"
-#include "SkinBuilder.h"
+#include "M3gExtension.h"
 #include "MeshoptDecoder.h"
+#include "MorphBuilder.h"
+#include "NodeVisibility.h"
+#include "SkinBuilder.h"
 
 #include <cmath>
 #include <set>
@@ -24,7 +26,8 @@ bool isSupportedExtension(const std::string& name) {
     static const std::set<std::string> supported = {
         "KHR_lights_punctual", "KHR_materials_unlit", "KHR_texture_transform",
         "KHR_mesh_quantization", "KHR_materials_emissive_strength",
-        "KHR_draco_mesh_compression", "EXT_meshopt_compression", "EXT_mesh_gpu_instancing"};
+        "KHR_draco_mesh_compression", "EXT_meshopt_compression", "EXT_mesh_gpu_instancing",
+        m3g::NAME, "KHR_node_visibility"};
     return supported.count(name) != 0;
 }
 
@@ -751,6 +754,10 @@ private:
 
 } // namespace
 
-void validate(Context& ctx) { Validator(ctx).run(); }
+void validate(Context& ctx) {
+    Validator(ctx).run();
+    ctx.m3g = std::make_shared<const m3g::Document>(m3g::parseM3gExtension(ctx));
+    validateNodeVisibility(ctx);
+}
 
 } // namespace tessera::loaders::gltf

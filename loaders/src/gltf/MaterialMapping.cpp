@@ -12,6 +12,7 @@
 // with alpha below the threshold are discarded", a GEQUAL test), so the cutoff maps
 // onto it. BLEND is M3G's ALPHA blending with depth writes off; the engine sorts.
 #include "MaterialMapping.h"
+#include "M3gMaterial.h"
 
 #include <engine/VertexBuffer.h>
 
@@ -53,6 +54,8 @@ const json& materialJson(const Context& ctx, int material) {
     return ctx.doc["materials"][std::size_t(material)];
 }
 
+} // namespace
+
 Texture2D::Filter minFilter(int gl) {
     switch (gl) {
     case 9728: return Texture2D::FILTER_NEAREST;
@@ -63,6 +66,9 @@ Texture2D::Filter minFilter(int gl) {
     default: return Texture2D::FILTER_LINEAR_MIPMAP_LINEAR;
     }
 }
+
+namespace {
+
 Texture2D::Wrap wrap(int gl) {
     switch (gl) {
     case 33071: return Texture2D::WRAP_CLAMP;
@@ -79,6 +85,7 @@ MaterialInfo materialInfo(const Context& ctx, int material) {
     if (const json* pbr = find(m, "pbrMetallicRoughness"))
         info.baseColor = vec4Of(*pbr, "baseColorFactor", glm::vec4(1.0f));
     info.unlit = extension(m, "KHR_materials_unlit") != nullptr;
+    if (const auto lit = m3g::lightingOverride(ctx, material)) info.unlit = !*lit;
     return info;
 }
 
@@ -209,6 +216,7 @@ Ref<Appearance> MaterialMapper::appearance(int material, bool vertexColors, bool
     polygon->setWinding(flipWinding ? PolygonMode::WINDING_CW : PolygonMode::WINDING_CCW);
     app->setPolygonMode(polygon);
 
+    m3g::applyMaterial(ctx_, *this, material, flipWinding, *app);
     cache_.emplace(key, app);
     return app;
 }

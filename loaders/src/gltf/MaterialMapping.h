@@ -30,6 +30,9 @@ struct PbrColors {
 PbrColors pbrToMaterial(const glm::vec4& baseColor, float metallic, float roughness,
                         const glm::vec3& emissive);
 
+/// A glTF sampler's minFilter (GL enum) as the engine's filter.
+Texture2D::Filter minFilter(int gl);
+
 class MaterialMapper {
 public:
     explicit MaterialMapper(Context& ctx) : ctx_(ctx) {}
@@ -37,8 +40,11 @@ public:
     /// a node whose world matrix has a negative determinant (flipWinding) or not.
     Ref<Appearance> appearance(int material, bool vertexColors, bool flipWinding);
 
-private:
+    /// A Texture2D for glTF textureInfo `info` (at `path`) with its sampler,
+    /// KHR_texture_transform and texCoord; null (with a warning) when unusable.
     Ref<Texture2D> texture(const json& info, const std::string& path, Texture2D::Function function);
+
+private:
     Context& ctx_;
     std::map<std::tuple<int, bool, bool>, Ref<Appearance>> cache_;
 };

@@ -13,8 +13,10 @@
 #include "GltfContext.h"
 #include "Instancing.h"
 #include "LinePrimitives.h"
+#include "M3gScene.h"
 #include "MaterialMapping.h"
 #include "MorphBuilder.h"
+#include "NodeVisibility.h"
 #include "SceneObjects.h"
 #include "SkinBuilder.h"
 
@@ -123,16 +125,20 @@ public:
         // Skinned meshes at the root: their joints give the world placement (SkinBuilder.h).
         for (const auto& m : skins.meshes()) result.world->addChild(m);
 
-        // The implicit global ambient of GL's light model (0.2, 0.2, 0.2).
-        auto ambient = std::make_shared<Light>();
-        ambient->setMode(Light::AMBIENT);
-        ambient->setColor(glm::vec3(0.2f));
-        ambient->setIntensity(1.0f);
-        ambient->setName("ambient");
-        result.world->addChild(ambient);
+        // The implicit global ambient of GL's light model (0.2, 0.2, 0.2), unless
+        // the file has an AMBIENT light of its own (§3.2).
+        if (m3g::wantsImplicitAmbient(ctx)) {
+            auto ambient = std::make_shared<Light>();
+            ambient->setMode(Light::AMBIENT);
+            ambient->setColor(glm::vec3(0.2f));
+            ambient->setIntensity(1.0f);
+            ambient->setName("ambient");
+            result.world->addChild(ambient);
+        }
 
         if (result.cameras.empty()) addDefaultCamera(result);
         result.world->setActiveCamera(result.cameras.front());
+        if (!scenes.empty()) m3g::applyScene(ctx, scene, *result.world, nodeCameras);
 
         if (!sawLightNode) {
             // A headlight: a sibling of the active camera with an identity transform,
@@ -142,7 +148,7 @@ public:
             headlight->setColor(glm::vec3(1.0f));
             headlight->setIntensity(1.0f);
             headlight->setName("headlight");
-            auto* parent = dynamic_cast<Group*>(result.cameras.front()->getParent());
+            auto* parent = dynamic_cast<Group*>(result.world->getActiveCamera()->getParent());
             (parent ? parent : result.world.get())->addChild(headlight);
             result.headlight = headlight.get();
             result.defaultLight = true;
@@ -159,6 +165,7 @@ private:
     MorphBuilder morphs{ctx, objects};
     std::map<std::pair<int, int>, BuiltPrimitive> primitives;
     int lightCount = 0;
+    std::map<int, Camera*> nodeCameras; ///< glTF node → its Camera (TESSERA_m3g activeCamera)
     bool sawLightNode = false;
     std::int64_t instanceBudget = ctx.options.maxInstances; // EXT_mesh_gpu_instancing, whole import
     glm::vec3 boundsMin{std::numeric_limits<float>::infinity()};
@@ -207,9 +214,12 @@ private:
             auto camera = makeCamera(node.camera);
             if (!node.name.empty()) camera->setName(node.name);
             result.cameras.push_back(camera.get());
+            nodeCameras[index] = camera.get();
             group->addChild(camera);
         }
         addLight(*group, index, path);
+        m3g::applyNode(ctx, index, *group);
+        applyNodeVisibility(ctx, index, *group);
         for (int child : node.children) group->addChild(buildNode(child, world, result));
         return group;
     }
@@ -235,12 +245,13 @@ private:
         if (!n.contains("extensions") || !n["extensions"].contains("KHR_lights_punctual")) return;
         sawLightNode = true;
         const std::string lp = path + "/extensions/KHR_lights_punctual/light";
-        if (lightCount >= MAX_LIGHTS) {
+        const int li = n["extensions"]["KHR_lights_punctual"]["light"].get<int>();
+        const bool ambientMode = m3g::isAmbientLight(ctx, li); // takes no GL light slot
+        if (lightCount >= MAX_LIGHTS && !ambientMode) {
             ctx.warn(lp, "more than " + std::to_string(MAX_LIGHTS) + " lights; this one is ignored");
             return;
         }
-        ++lightCount;
-        const int li = n["extensions"]["KHR_lights_punctual"]["light"].get<int>();
+        if (!ambientMode) ++lightCount;
         const json& l = ctx.doc["extensions"]["KHR_lights_punctual"]["lights"][std::size_t(li)];
         auto light = std::make_shared<Light>();
         const std::string type = l["type"].get<std::string>();
@@ -267,6 +278,7 @@ private:
                                          : (l.contains("name") && l["name"].is_string()
                                                 ? l["name"].get<std::string>()
                                                 : std::string()));
+        m3g::applyLight(ctx, li, *light);
         group.addChild(light);
     }
 
