@@ -101,7 +101,7 @@ TEST_CASE("GltfM3g: compositingMode fields", "[loaders][gltf][m3g]") {
         doc["materials"][0]["alphaMode"] = "BLEND";
         cm = {{"stencil",
                {{"front", {{"func", "NOTEQUAL"}, {"ref", 3}, {"valueMask", 15}, {"writeMask", 7}, {"fail", "INCR"},
-                           {"depthFail", "DECR_WRAP"}, {"depthPass", "INVERT"}}}}}}};
+                           {"depthFail", "DECR_WRAP"}, {"depthPass", "INVERT"}}}}}};
         auto r = load(doc, "stencil");
         const auto& c = *quadAppearance(r)->getCompositingMode();
         CHECK(c.getBlending() == CompositingMode::ALPHA);
@@ -315,8 +315,9 @@ TEST_CASE("GltfM3g: fog, background and active camera of a scene", "[loaders][gl
     CHECK(r.world->getFog()->getNearDistance() == 20.0f);
     CHECK(r.world->getFog()->getFarDistance() == 70.0f);
     CHECK(r.world->getFog()->getColor().b == Approx(0.7f));
-    auto mesh = collect(*r.world).meshes.at(0);
-    auto a0 = mesh->getAppearance(0), a1 = mesh->getAppearance(1);
+    auto meshes = collect(*r.world).meshes; // one Mesh per primitive
+    REQUIRE(meshes.size() == 2);
+    auto a0 = meshes[0]->getAppearance(0), a1 = meshes[1]->getAppearance(0);
     REQUIRE(a0->getFog());
     CHECK(a0->getFog()->getMode() == Fog::EXPONENTIAL_SQUARED);
     CHECK(a0->getFog()->getDensity() == Approx(0.02f));
