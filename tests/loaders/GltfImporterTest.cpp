@@ -282,10 +282,8 @@ TEST_CASE("GltfImporter: unknown optional extensions are warned about once", "[l
             CHECK(w.message == "extension 'EXT_made_up_optional' is not supported; ignored");
             ++warned;
         }
-        if (w.jsonPath == "/extensionsUsed/1") {
-            CHECK(w.message == "extension 'TESSERA_m3g' is not supported; ignored");
-            ++warned;
-        }
+        // TESSERA_m3g is supported (M3gExtension.cpp): no warning for it.
+        CHECK(w.jsonPath != "/extensionsUsed/1");
     }
-    CHECK(warned == 2);
+    CHECK(warned == 1);
 }
