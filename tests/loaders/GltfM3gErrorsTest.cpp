@@ -158,6 +158,21 @@ TEST_CASE("GltfM3gErrors: TESSERA_m3g and KHR_node_visibility are supported requ
     CHECK(r.diagnostics.warnings.empty());
 }
 
+TEST_CASE("GltfM3gErrors: a projector node outside the imported scene", "[loaders][gltf][m3g][errors]") {
+    json doc = quad();
+    const int t = addImage(doc, "p1x1", tessera::Image2D::RGB, 1, 1, {1, 2, 3});
+    doc["nodes"].push_back({{"camera", 0}}); // node 2: in no scene
+    ext(doc["materials"][0])["textures"] = {{{"texture", {{"index", t}}}, {"projector", {{"node", 2}}}}};
+    try {
+        load(doc, "projector_outside");
+        FAIL("no ImportError");
+    } catch (const tessera::loaders::ImportError& e) {
+        CHECK(e.kind() == Kind::Malformed);
+        CHECK(e.jsonPath() == "/materials/0/extensions/TESSERA_m3g/textures/0/projector/node");
+        CHECK(e.problem() == "node 2 is not in the imported scene");
+    }
+}
+
 TEST_CASE("GltfM3gErrors: cube-map faces must be square and alike", "[loaders][gltf][m3g][errors]") {
     json doc = quad();
     json faces = json::array();

@@ -422,3 +422,46 @@ TEST_CASE("GltfM3g: renderingEnabled false hides meshes, keeps the camera below 
     REQUIRE(r.world->getActiveCamera());
     CHECK(pixel(render(*r.world), 4, 4) == std::array<int, 4>{0, 255, 0, 255});
 }
+
+TEST_CASE("GltfM3g: projector, bumpLight and rendered cube maps refer to nodes (§3.3)", "[loaders][gltf][m3g]") {
+    json doc = quad();
+    const int t = addImage(doc, "proj2x2", Image2D::RGB, 2, 2, std::vector<std::uint8_t>(12, 9));
+    doc["extensions"]["KHR_lights_punctual"]["lights"] = {{{"type", "directional"}}};
+    doc["nodes"].push_back({{"name", "lamp"}, {"extensions", {{"KHR_lights_punctual", {{"light", 0}}}}}});
+    doc["scenes"][0]["nodes"].push_back(2);
+    ext(doc)["cubeMaps"] = {{{"render", {{"node", 0}, {"size", 16}, {"near", 0.25}, {"far", 40}}}}};
+    ext(doc["materials"][0])["textures"] = {{{"texture", {{"index", t}}}, {"projector", {{"node", 1}}}},
+                                            {{"texture", {{"index", t}}}, {"bumpLight", {{"node", 2}}}},
+                                            {{"cubeMap", 0}, {"coordinates", "REFLECTION_MAP"}}};
+    auto r = load(doc, "node_refs");
+    auto app = quadAppearance(r);
+    REQUIRE(app->getTexture(0));
+    REQUIRE(app->getTexture(0)->getProjector());
+    CHECK(app->getTexture(0)->getProjector()->getName() == "cam");
+    REQUIRE(app->getTexture(1));
+    REQUIRE(app->getTexture(1)->getBumpLight());
+    CHECK(app->getTexture(1)->getBumpLight()->getName() == "lamp");
+    auto cube = std::dynamic_pointer_cast<TextureCube>(app->getTexture(2));
+    REQUIRE(cube);
+    auto c = collect(*r.world);
+    CHECK(cube->getRenderViewpoint() == c.meshes.at(0)->getParent()); // node 0's Group
+    CHECK(cube->getSize() == 16);
+    CHECK(cube->getRenderNear() == 0.25f);
+    CHECK(cube->getRenderFar() == 40.0f);
+}
+
+TEST_CASE("GltfM3g: glTF TANGENT becomes the vertex buffer's tangents", "[loaders][gltf][m3g]") {
+    json doc = quad();
+    // bytes 0..63 of quad.bin read as four VEC4: the positions and the first normals
+    doc["bufferViews"].push_back({{"buffer", 0}, {"byteOffset", 0}, {"byteLength", 64}});
+    doc["accessors"].push_back({{"bufferView", 4}, {"componentType", 5126}, {"count", 4}, {"type", "VEC4"}});
+    doc["meshes"][0]["primitives"][0]["attributes"]["TANGENT"] = 4;
+    auto r = load(doc, "tangents");
+    auto vb = collect(*r.world).meshes.at(0)->getVertexBuffer();
+    REQUIRE(vb->getTangents());
+    // positions (-1, -1, 0), (1, -1, 0), (1, 1, 0) → (-1, -1, 0, 1), (-1, 0, 1, 1)
+    CHECK(vb->getTangents()->getFloat(0, 0) == -1.0f);
+    CHECK(vb->getTangents()->getFloat(0, 3) == 1.0f);
+    CHECK(vb->getTangents()->getFloat(1, 1) == 0.0f);
+    CHECK(vb->getTangents()->getFloat(1, 2) == 1.0f);
+}

@@ -78,7 +78,7 @@ struct Context {
     std::vector<ImageSource> imageSources;
     std::int64_t totalBytes = 0;
     /// The TESSERA_m3g extension as read by the validate phase (M3gExtension.h).
-    std::shared_ptr<const m3g::Document> m3g;
+    std::shared_ptr<m3g::Document> m3g;
 
     // tinygltf's model, and the images decoded by the OIIO hook.
     tinygltf::Model model;

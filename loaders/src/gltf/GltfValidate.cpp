@@ -756,7 +756,7 @@ private:
 
 void validate(Context& ctx) {
     Validator(ctx).run();
-    ctx.m3g = std::make_shared<const m3g::Document>(m3g::parseM3gExtension(ctx));
+    ctx.m3g = std::make_shared<m3g::Document>(m3g::parseM3gExtension(ctx));
     validateNodeVisibility(ctx);
 }
 

@@ -159,6 +159,17 @@ struct Document {
     std::map<int, LightExt> lights; ///< KHR_lights_punctual light index
     std::vector<CubeMap> cubeMaps;
     bool anyAmbientLight = false;   ///< some light has mode AMBIENT (§3.2)
+
+    /// Filled by the build phase: engine objects that refer to nodes, bound once the
+    /// whole tree exists (M3gScene.h bindNodeReferences). `path` is the JSON path of
+    /// the node reference, for errors.
+    struct Binding {
+        Texture* texture;
+        int node;
+        std::string path;
+        int cubeMap = -1; ///< renderedCubes: the index into cubeMaps
+    };
+    std::vector<Binding> projectors, bumpLights, renderedCubes;
 };
 
 /// Reads and checks every TESSERA_m3g object of ctx.doc (validate phase; needs

@@ -132,14 +132,17 @@ Ref<TextureCombiner> makeCombiner(const TextureUnit& u) {
 }
 
 /// The TextureCube of root cube map `index` for unit `u` (each unit its own
-/// Texture, sharing the face images); null (with a warning) for `render` maps.
+/// Texture, sharing the face images). A `render` cube starts with 1×1 placeholder
+/// faces; setRenderSource replaces them once its viewpoint node exists.
 Ref<Texture> cubeTexture(Context& ctx, const TextureUnit& u) {
     const CubeMap& cube = ctx.m3g->cubeMaps[std::size_t(u.cubeMap)];
     if (cube.render) {
-        // TODO(C2): TextureCube::setRenderSource(viewpoint, size, near, far) is not in
-        // the engine yet; a rendered cube map cannot be made without it.
-        ctx.warn(cube.path + "/render", "rendered cube maps are not supported yet; texture unit left empty");
-        return nullptr;
+        std::array<Ref<Image2D>, 6> placeholder;
+        auto black = std::make_shared<Image2D>(Image2D::RGB, 1, 1);
+        placeholder.fill(black);
+        auto texture = std::make_shared<TextureCube>(placeholder);
+        ctx.m3g->renderedCubes.push_back({texture.get(), cube.renderNode, cube.path + "/render/node", u.cubeMap});
+        return texture;
     }
     std::array<Ref<Image2D>, 6> faces;
     for (std::size_t f = 0; f < 6; ++f) {
@@ -190,12 +193,9 @@ Ref<Texture> unitTexture(Context& ctx, MaterialMapper& mapper, const TextureUnit
         texture->setScale(glm::vec3(1.0f));
         texture->setTransform(*u.matrix);
     }
-    // TODO(C2): Texture::setProjector(Camera*) and Texture::setBumpLight(Light*) are not
-    // in the engine yet; the references are validated (§3.3) but not wired.
-    if (u.projectorNode >= 0)
-        ctx.warn(u.path + "/projector", "projective texturing is not supported yet; the unit's matrix stays identity");
-    if (u.bumpLightNode >= 0)
-        ctx.warn(u.path + "/bumpLight", "the bump-mapping light direction is not supported yet; ignored");
+    // Node references are bound when the whole tree exists (M3gScene.cpp).
+    if (u.projectorNode >= 0) ctx.m3g->projectors.push_back({texture.get(), u.projectorNode, u.path + "/projector/node"});
+    if (u.bumpLightNode >= 0) ctx.m3g->bumpLights.push_back({texture.get(), u.bumpLightNode, u.path + "/bumpLight/node"});
     return texture;
 }
 

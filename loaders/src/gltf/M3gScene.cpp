@@ -11,6 +11,8 @@
 #include "M3gExtension.h"
 #include "M3gFog.h"
 
+#include <engine/TextureCube.h>
+
 namespace tessera::loaders::gltf::m3g {
 
 bool wantsImplicitAmbient(const Context& ctx) { return !(ctx.m3g && ctx.m3g->anyAmbientLight); }
@@ -53,7 +55,8 @@ void applyNode(const Context& ctx, int node, Group& group) {
     }
 }
 
-void applyScene(Context& ctx, int scene, World& world, const std::map<int, Camera*>& cameras) {
+void applyScene(Context& ctx, int scene, World& world, const NodeObjects& nodes) {
+    const auto& cameras = nodes.cameras;
     if (!ctx.m3g) return;
     auto it = ctx.m3g->scenes.find(scene);
     if (it == ctx.m3g->scenes.end()) return;
@@ -82,6 +85,25 @@ void applyScene(Context& ctx, int scene, World& world, const std::map<int, Camer
         if (b.crop) bg->setCrop((*b.crop)[0], (*b.crop)[1], (*b.crop)[2], (*b.crop)[3]);
         if (b.colorClear) bg->setColorClearEnable(*b.colorClear);
         if (b.depthClear) bg->setDepthClearEnable(*b.depthClear);
+    }
+}
+
+void bindNodeReferences(Context& ctx, const NodeObjects& nodes) {
+    if (!ctx.m3g) return;
+    auto find = [&](const auto& map, const Document::Binding& b, const char* what) {
+        auto it = map.find(b.node);
+        if (it == map.end())
+            ctx.fail(Kind::Malformed, b.path,
+                     "node " + std::to_string(b.node) + " is not in the imported scene" +
+                         (std::string(what).empty() ? "" : " or its " + std::string(what) + " was not imported"));
+        return it->second;
+    };
+    for (const auto& b : ctx.m3g->projectors) b.texture->setProjector(find(nodes.cameras, b, ""));
+    for (const auto& b : ctx.m3g->bumpLights) b.texture->setBumpLight(find(nodes.lights, b, "light"));
+    for (const auto& b : ctx.m3g->renderedCubes) {
+        const CubeMap& cube = ctx.m3g->cubeMaps[std::size_t(b.cubeMap)];
+        static_cast<TextureCube*>(b.texture)
+            ->setRenderSource(find(nodes.groups, b, ""), cube.renderSize, cube.renderNear, cube.renderFar);
     }
 }
 

@@ -32,8 +32,20 @@ void applyLight(const Context& ctx, int light, Light& target);
 /// its child nodes — so that a light's own scope is ANDed with its node's.
 void applyNode(const Context& ctx, int node, Group& group);
 
-/// Scene `scene`'s active camera (`cameras`: the Camera made for each glTF node
-/// with one), background and fog onto `world`.
-void applyScene(Context& ctx, int scene, World& world, const std::map<int, Camera*>& cameras);
+/// The engine objects made for each glTF node of the imported scene.
+struct NodeObjects {
+    std::map<int, Group*> groups;
+    std::map<int, Camera*> cameras;
+    std::map<int, Light*> lights;
+};
+
+/// Scene `scene`'s active camera, background and fog onto `world`.
+void applyScene(Context& ctx, int scene, World& world, const NodeObjects& nodes);
+
+/// Binds what textures refer to by node index (§3.3) once the tree is built:
+/// projector cameras, bump-map lights and the viewpoints of rendered cube maps.
+/// Throws ImportError (with the reference's JSON path) for a node outside the
+/// imported scene, or whose light was not imported.
+void bindNodeReferences(Context& ctx, const NodeObjects& nodes);
 
 } // namespace tessera::loaders::gltf::m3g

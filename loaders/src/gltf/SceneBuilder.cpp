@@ -138,7 +138,8 @@ public:
 
         if (result.cameras.empty()) addDefaultCamera(result);
         result.world->setActiveCamera(result.cameras.front());
-        if (!scenes.empty()) m3g::applyScene(ctx, scene, *result.world, nodeCameras);
+        if (!scenes.empty()) m3g::applyScene(ctx, scene, *result.world, nodeObjects);
+        m3g::bindNodeReferences(ctx, nodeObjects);
 
         if (!sawLightNode) {
             // A headlight: a sibling of the active camera with an identity transform,
@@ -165,7 +166,7 @@ private:
     MorphBuilder morphs{ctx, objects};
     std::map<std::pair<int, int>, BuiltPrimitive> primitives;
     int lightCount = 0;
-    std::map<int, Camera*> nodeCameras; ///< glTF node → its Camera (TESSERA_m3g activeCamera)
+    m3g::NodeObjects nodeObjects; ///< glTF node → its Group, Camera, Light (TESSERA_m3g references)
     bool sawLightNode = false;
     std::int64_t instanceBudget = ctx.options.maxInstances; // EXT_mesh_gpu_instancing, whole import
     glm::vec3 boundsMin{std::numeric_limits<float>::infinity()};
@@ -178,6 +179,7 @@ private:
         group->setName(node.name);
         objects.nodes[std::size_t(index)].push_back(group.get());
         objects.hasMatrix[std::size_t(index)] = node.matrix.size() == 16;
+        nodeObjects.groups[index] = group.get();
         glm::mat4 local(1.0f);
         if (node.matrix.size() == 16) {
             float m[16];
@@ -214,7 +216,7 @@ private:
             auto camera = makeCamera(node.camera);
             if (!node.name.empty()) camera->setName(node.name);
             result.cameras.push_back(camera.get());
-            nodeCameras[index] = camera.get();
+            nodeObjects.cameras[index] = camera.get();
             group->addChild(camera);
         }
         addLight(*group, index, path);
@@ -279,6 +281,7 @@ private:
                                                 ? l["name"].get<std::string>()
                                                 : std::string()));
         m3g::applyLight(ctx, li, *light);
+        nodeObjects.lights[nodeIndex] = light.get();
         group.addChild(light);
     }
 
@@ -348,7 +351,7 @@ private:
         checkAttribute(positions, "POSITION", attrPath("POSITION"), {5126, 5120, 5121, 5122, 5123}, {3}, false);
         const std::size_t vertexCount = positions.count;
         out.sourceCount = vertexCount;
-        std::optional<AccessorData> normals, colors;
+        std::optional<AccessorData> normals, colors, tangents;
         std::vector<std::pair<int, AccessorData>> texCoords;
         for (const auto& [semantic, accessor] : prim.attributes) {
             if (semantic == "POSITION") continue;
@@ -364,6 +367,9 @@ private:
             if (semantic == "NORMAL") {
                 normals = read();
                 checkAttribute(*normals, semantic, ap, {5126, 5120, 5122}, {3}, true);
+            } else if (semantic == "TANGENT") {
+                tangents = read();
+                checkAttribute(*tangents, semantic, ap, {5126, 5120, 5122}, {4}, true);
             } else if (semantic == "COLOR_0") {
                 colors = read();
                 checkAttribute(*colors, semantic, ap, {5126, 5121, 5123}, {3, 4}, true);
@@ -418,6 +424,7 @@ private:
             out.corners = triangles;
             positions = gather(positions, triangles);
             if (colors) colors = gather(*colors, triangles);
+            if (tangents) tangents = gather(*tangents, triangles);
             for (auto& tc : texCoords) tc.second = gather(tc.second, triangles);
             flatNormals.resize(triangles.size() * 3);
             for (std::size_t t = 0; t < triangles.size() / 3; ++t) {
@@ -467,6 +474,7 @@ private:
             vb->setDefaultColor(info.baseColor);
         }
         for (const auto& [set, tc] : texCoords) vb->setTexCoords(set, makeArray(tc));
+        if (tangents) vb->setTangents(makeArray(*tangents)); // for TESSERA_m3g bumpLight
 
         out.positions.resize(positions.count);
         for (std::size_t i = 0; i < positions.count; ++i)
