@@ -22,6 +22,7 @@ add_executable(engine_tests
   SpriteGeometryTest.cpp
   DuplicateTest.cpp
   CubicSplineTest.cpp
+  UserObjectTest.cpp
 )
 target_link_libraries(engine_tests PRIVATE tessera::engine tessera_test_main)
 target_include_directories(engine_tests PRIVATE ${PROJECT_SOURCE_DIR}/engine/src)

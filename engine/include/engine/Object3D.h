@@ -1,5 +1,7 @@
-// Object3D: the base of every M3G object. Holds the user ID and a name (glTF
-// names are kept), and lets find() search the object graph by user ID.
+// Object3D: the base of every M3G object. Holds the user ID, a name (glTF
+// names are kept) and a user object (M3G's Object3D.setUserObject; the glTF
+// loader keeps each object's `extras` there), and lets find() search the object
+// graph by user ID.
 // Objects are shared with std::shared_ptr (M3G objects may be referenced from
 // several places); parents are not owned by their children.
 //
@@ -10,6 +12,7 @@
 
 #include <engine/Error.h>
 
+#include <any>
 #include <memory>
 #include <string>
 #include <type_traits>
@@ -29,6 +32,14 @@ public:
     void setUserID(int id) noexcept { userID_ = id; }
     const std::string& getName() const noexcept { return name_; }
     void setName(std::string name) { name_ = std::move(name); }
+    /// M3G 1.1 Object3D.setUserObject(): any value the application wants to keep
+    /// with this object (an empty std::any clears it). The engine never reads it;
+    /// duplicate() copies it (std::any copies its value: share big data through a
+    /// shared_ptr inside). Not a setter that changes rendering: revision() stays.
+    void setUserObject(std::any object) noexcept { userObject_ = std::move(object); }
+    /// The value given to setUserObject(), or an empty std::any. Read it with
+    /// std::any_cast<T>(&getUserObject()) (nullptr when it holds no T).
+    const std::any& getUserObject() const noexcept { return userObject_; }
 
     /// Objects directly referenced by this one (children, components, images…).
     /// The base returns the animation tracks; overrides should start from it.
@@ -71,7 +82,7 @@ public:
     /// Node alignment references)
     /// then point to their duplicates; references leaving it still point to the
     /// originals (Nokia's core, m3g_world.c / m3g_skinnedmesh.c UpdateDuplicateReferences).
-    /// User ID, name, every property and the animation tracks are kept; the revision
+    /// User ID, name, user object, every property and the animation tracks are kept; the revision
     /// counter is copied. Every concrete class of the engine overrides it, returning an
     /// object of its own class (which tessera::duplicate() below exposes); it throws
     /// nothing but std::bad_alloc. The base, reached only by a class derived outside
@@ -87,6 +98,7 @@ protected:
 private:
     int userID_ = 0;
     std::string name_;
+    std::any userObject_;
     unsigned revision_ = 1;
     std::vector<Ref<AnimationTrack>> tracks_; // sorted by target property
 };
