@@ -26,6 +26,9 @@ add_library(tessera_loaders
   src/gltf/M3gScene.cpp
   src/gltf/ImageFormat.cpp
   src/gltf/NodeVisibility.cpp
+  src/gltf/AnimationPointer.cpp
+  src/gltf/StoredPose.cpp
+  src/gltf/Extras.cpp
 )
 add_library(tessera::loaders ALIAS tessera_loaders)
 # Compressed mesh data (KHR_draco_mesh_compression, EXT_meshopt_compression):

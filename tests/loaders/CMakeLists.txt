@@ -15,6 +15,8 @@ add_executable(loaders_tests
   GltfPrimitiveModesTest.cpp
   GltfM3gTest.cpp
   GltfM3gErrorsTest.cpp
+  GltfAnimationPointerTest.cpp
+  GltfExtrasTest.cpp
 )
 # meshoptimizer's encoder builds the EXT_meshopt_compression test files.
 find_package(meshoptimizer REQUIRED CONFIG)

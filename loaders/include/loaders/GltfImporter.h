@@ -22,10 +22,25 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
 
 namespace tessera::loaders {
+
+/// A glTF object's `extras` (any JSON value), kept as the user object
+/// (Object3D::getUserObject()) of the engine object made from it: node → its
+/// Groups, mesh → its Meshes, material → its Appearances and Materials, camera,
+/// KHR_lights_punctual light, texture → Texture2D, image → Image2D, skin → its
+/// skeleton's root Group, animation → its AnimationController, scene → the World.
+/// Read it with std::any_cast<GltfExtras>(&object.getUserObject()).
+struct GltfExtras {
+    std::string json; ///< the value as compact JSON text (nlohmann's dump())
+};
+
+/// The values every animated property had when the file was imported (private to
+/// the importer; ImportResult::apply() restores them).
+struct StoredPose;
 
 struct ImportOptions {
     /// glTF scene to import; -1 = the file's `scene`, else scene 0.
@@ -71,14 +86,19 @@ struct ImportResult {
     /// Poses the world at `seconds` into animation `index` (clamped to its keyframes,
     /// as glTF does before the first and after the last): that controller gets weight
     /// 1 and the position seconds · ticksPerSecond at world time 0, every other
-    /// controller weight 0, then world->animate(0). Properties the animation does not
-    /// animate keep their current values. To play it yourself instead: setWeight(1),
+    /// controller weight 0, then world->animate(0). It is pure: first every property
+    /// any animation of the file animates gets back its imported value, so the pose
+    /// does not depend on what was applied (or changed by hand) before; properties
+    /// no animation touches are left as they are. To play it yourself instead: setWeight(1),
     /// setPosition(0, startMs), then world->animate(nowMs) each frame.
     /// Expects index < animations.size() (tessera::Error IndexOutOfBounds) and finite
     /// seconds (IllegalArgument).
     void apply(std::size_t index, float seconds);
 
     Diagnostics diagnostics;
+
+    /// The imported values of the animated properties, which apply() restores.
+    std::shared_ptr<const StoredPose> storedPose;
 };
 
 ImportResult importGltf(const std::filesystem::path& file, const ImportOptions& options = {});

@@ -4,8 +4,10 @@
 #include "AnimationBuilder.h"
 
 #include "AccessorReader.h"
+#include "AnimationPointer.h"
 #include "JsonChecks.h"
 #include "MorphBuilder.h"
+#include "StoredPose.h"
 
 #include <engine/AnimationTrack.h>
 #include <engine/KeyframeSequence.h>
@@ -69,6 +71,10 @@ void validateAnimations(Context& ctx) {
             if (!path->is_string()) ctx.fail(Kind::Malformed, tp + "/path", "must be a string");
             const std::string name = path->get<std::string>();
             const std::int64_t node = checks::indexMember(ctx, *target, "node", tp, "nodes", "node", false);
+            if (name == "pointer") { // KHR_animation_pointer (AnimationPointer.cpp)
+                validatePointerChannel(ctx, channels[c], cp, samplers[si], pointer(p, "samplers", si));
+                continue;
+            }
             if (!isNodePath(name) || node < 0) continue; // reported (or ignored) when building
 
             std::size_t perKey = 1;
@@ -171,12 +177,42 @@ public:
             track->setController(out.controller);
             for (Object3D* t : targets) t->addAnimationTrack(track);
         }
+        // KHR_animation_pointer channels, from the raw JSON: tinygltf drops channels
+        // without a target node. After the plain ones, which win a repeated property.
+        const json& rawChannels = ctx.doc["animations"][std::size_t(index)]["channels"];
+        for (std::size_t c = 0; c < rawChannels.size(); ++c)
+            if (rawChannels[c]["target"]["path"] == "pointer")
+                addPointerChannel(int(c), pointer(base, "channels", c), out.controller, seen);
         return out;
     }
 
 private:
     Context& ctx;
     const SceneObjects& objects;
+
+    /// A KHR_animation_pointer channel: a track per binding, its own sequence each
+    /// (the value maps differ), skipped when its property is already animated.
+    void addPointerChannel(int c, const std::string& cp, const Ref<AnimationController>& controller,
+                           std::set<std::pair<int, std::string>>& seen) {
+        const json& channel = ctx.doc["animations"][std::size_t(animation)]["channels"][std::size_t(c)];
+        PointerChannel pc = pointerChannel(ctx, objects, channel, cp);
+        if (pc.bindings.empty()) return;
+        if (!seen.insert(pc.key).second) {
+            ctx.warn(cp, pc.key.first >= 0 ? "a second channel for node " + std::to_string(pc.key.first) + " " +
+                                                 pc.key.second + " in the same animation; ignored"
+                                           : "a second channel for '" + pc.key.second +
+                                                 "' in the same animation; ignored");
+            return;
+        }
+        const int sampler = channel["sampler"].get<int>();
+        for (const PointerBinding& b : pc.bindings) {
+            auto track = std::make_shared<AnimationTrack>(
+                sequence(sampler, b.property, std::size_t(std::max(b.node, 0)), &b.map), b.property);
+            track->setController(controller);
+            for (Object3D* t : b.targets) t->addAnimationTrack(track);
+        }
+    }
+
     int animation = 0;
     std::string base;
     double ticksPerSecond = 1.0e6;
@@ -202,7 +238,9 @@ private:
         return times_.emplace(sampler, std::move(t)).first->second;
     }
 
-    Ref<KeyframeSequence> sequence(int samplerIndex, int property, std::size_t node) {
+    /// The keyframes of sampler `samplerIndex` for `property`; `map` (pointer
+    /// channels) picks and scales components: value · scale + offset, tangents · scale.
+    Ref<KeyframeSequence> sequence(int samplerIndex, int property, std::size_t node, const ValueMap* map = nullptr) {
         const auto& anim = ctx.model.animations[std::size_t(animation)];
         const auto& sampler = anim.samplers[std::size_t(samplerIndex)];
         const std::vector<float>& t = times(samplerIndex, sampler.input);
@@ -213,22 +251,34 @@ private:
         int components = out.components;
         if (property == AnimationTrack::MORPH_WEIGHTS)
             components = int(morphTargetCount(ctx, ctx.model.nodes[node].mesh));
+        else if (map && map->count > 0)
+            components = map->count;
+        const int first = map ? map->first : 0;
         const auto mode = cubic ? KeyframeSequence::CUBICSPLINE
                           : step ? KeyframeSequence::STEP
                                  : (rotation ? KeyframeSequence::SLERP : KeyframeSequence::LINEAR);
         const int keys = int(t.size());
         auto seq = std::make_shared<KeyframeSequence>(keys, components, mode);
         // Value component c of key k, element e (0 in-tangent, 1 value, 2 out-tangent for CUBICSPLINE).
-        const std::size_t per = std::size_t(components) / std::size_t(out.components); // weights: the targets
+        const std::size_t per = property == AnimationTrack::MORPH_WEIGHTS // weights: the targets
+                                    ? std::size_t(components) / std::size_t(out.components)
+                                    : 1;
         auto get = [&](int k, int e, int c) {
             const std::size_t element = (std::size_t(k) * (cubic ? 3 : 1) + std::size_t(e)) * per;
-            return out.components == 1 ? out.get(element + std::size_t(c), 0) : out.get(element, c);
+            return out.components == 1 ? out.get(element + std::size_t(c), 0) : out.get(element, first + c);
         };
+        auto value = [&](int k, int e, int c) {
+            const float raw = get(k, e, c);
+            if (!map) return raw;
+            if (map->boolean) return raw != 0.0f ? 1.0f : 0.0f;
+            return raw * map->scale[c] + map->offset[c];
+        };
+        auto tangent = [&](int k, int e, int c) { return map ? get(k, e, c) * map->scale[c] : get(k, e, c); };
         const std::size_t nc = std::size_t(components);
         std::vector<float> v(nc), in(nc), outT(nc), previous;
         int lastTick = 0;
         for (int k = 0; k < keys; ++k) {
-            for (int c = 0; c < components; ++c) v[std::size_t(c)] = get(k, cubic ? 1 : 0, c);
+            for (int c = 0; c < components; ++c) v[std::size_t(c)] = value(k, cubic ? 1 : 0, c);
             if (rotation && mode == KeyframeSequence::SLERP && !previous.empty()) {
                 float dot = 0.0f;
                 for (int c = 0; c < 4; ++c) dot += v[std::size_t(c)] * previous[std::size_t(c)];
@@ -242,8 +292,8 @@ private:
             if (cubic) {
                 // glTF's tangents are per second; the sequence's per tick.
                 for (int c = 0; c < components; ++c) {
-                    in[std::size_t(c)] = float(double(get(k, 0, c)) / ticksPerSecond);
-                    outT[std::size_t(c)] = float(double(get(k, 2, c)) / ticksPerSecond);
+                    in[std::size_t(c)] = float(double(tangent(k, 0, c)) / ticksPerSecond);
+                    outT[std::size_t(c)] = float(double(tangent(k, 2, c)) / ticksPerSecond);
                 }
                 seq->setTangents(k, in, outT);
             }
@@ -276,6 +326,7 @@ void ImportResult::apply(std::size_t index, float seconds) {
     if (!std::isfinite(seconds))
         raiseError(ErrorCode::IllegalArgument,
                    "ImportResult::apply(): time " + std::to_string(seconds) + " s is not finite");
+    if (storedPose) storedPose->restore(); // pure: the same pose whatever was applied before
     for (std::size_t i = 0; i < animations.size(); ++i) animations[i].controller->setWeight(i == index ? 1.0f : 0.0f);
     const Animation& a = animations[index];
     a.controller->setPosition(float(double(seconds) * double(a.ticksPerSecond)), 0);

@@ -27,7 +27,7 @@ bool isSupportedExtension(const std::string& name) {
         "KHR_lights_punctual", "KHR_materials_unlit", "KHR_texture_transform",
         "KHR_mesh_quantization", "KHR_materials_emissive_strength",
         "KHR_draco_mesh_compression", "EXT_meshopt_compression", "EXT_mesh_gpu_instancing",
-        m3g::NAME, "KHR_node_visibility"};
+        m3g::NAME, "KHR_node_visibility", "KHR_animation_pointer"};
     return supported.count(name) != 0;
 }
 

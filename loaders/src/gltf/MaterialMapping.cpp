@@ -14,6 +14,8 @@
 #include "MaterialMapping.h"
 #include "M3gMaterial.h"
 
+#include "Extras.h"
+
 #include <engine/VertexBuffer.h>
 
 #include <glm/common.hpp>
@@ -114,6 +116,8 @@ Ref<Texture2D> MaterialMapper::texture(const json& info, const std::string& path
     const auto image = ctx_.images.at(source->get<std::size_t>());
     if (!image) return nullptr;
     auto texture = std::make_shared<Texture2D>(image);
+    if (const json* n = find(tex, "name"); n && n->is_string()) texture->setName(n->get<std::string>());
+    setExtras(*texture, tex);
     texture->setBlending(function);
     // Sampler defaults: magnification LINEAR, minification LINEAR_MIPMAP_LINEAR, REPEAT.
     Texture2D::Filter mag = Texture2D::FILTER_LINEAR, min = Texture2D::FILTER_LINEAR_MIPMAP_LINEAR;

@@ -19,6 +19,8 @@
 #include "NodeVisibility.h"
 #include "SceneObjects.h"
 #include "SkinBuilder.h"
+#include "StoredPose.h"
+#include "Extras.h"
 
 #include <engine/Group.h>
 #include <engine/Light.h>
@@ -155,6 +157,8 @@ public:
             result.defaultLight = true;
         }
         result.animations = buildAnimations(ctx, objects);
+        result.storedPose = StoredPose::capture(*result.world); // what apply() restores
+        keepExtras(ctx, objects, result, scenes.empty() ? -1 : scene);
         return result;
     }
 
@@ -215,6 +219,7 @@ private:
         if (node.camera >= 0) {
             auto camera = makeCamera(node.camera);
             if (!node.name.empty()) camera->setName(node.name);
+            SceneObjects::record(objects.cameras, node.camera, camera.get());
             result.cameras.push_back(camera.get());
             nodeObjects.cameras[index] = camera.get();
             group->addChild(camera);
@@ -282,6 +287,7 @@ private:
                                                 : std::string()));
         m3g::applyLight(ctx, li, *light);
         nodeObjects.lights[nodeIndex] = light.get();
+        SceneObjects::record(objects.lights, li, light.get());
         group.addChild(light);
     }
 
@@ -294,6 +300,7 @@ private:
             const BuiltPrimitive& p = it->second;
             if (p.skipped) continue;
             auto app = materials.appearance(p.material, p.vertexColors, flip);
+            objects.recordAppearance(p.material, app.get());
             Ref<Mesh> m;
             SkinBuilder::Built skinned;
             if (skins.isSkinned(nodeIndex)) {
@@ -309,6 +316,7 @@ private:
             if (!m) m = std::make_shared<Mesh>(p.vertices, std::vector<Ref<IndexBuffer>>{p.indices},
                                                std::vector<Ref<Appearance>>{app});
             m->setName(mesh.name);
+            SceneObjects::record(objects.meshes, meshIndex, m.get());
             if (!skinned.mesh) group.addChild(m);
             const glm::mat4 toWorld = skinned.mesh ? glm::mat4(1.0f) : world;
             for (const glm::vec3& v : skinned.mesh ? skinned.bounds : p.positions) {

@@ -3,6 +3,7 @@
 #include "SkinBuilder.h"
 
 #include "AccessorReader.h"
+#include "Extras.h"
 #include "JsonChecks.h"
 
 #include <glm/gtc/type_ptr.hpp>
@@ -103,7 +104,9 @@ Ref<Group> SkinBuilder::mirror(int skin, std::vector<Ref<Node>>& joints) {
             for (int c : nodes[i].children) parents_[std::size_t(c)] = int(i);
     }
     auto root = std::make_shared<Group>();
-    root->setName("skeleton");
+    root->setName(ctx_.model.skins[std::size_t(skin)].name.empty() ? "skeleton" // else the skin's name
+                                                                      : ctx_.model.skins[std::size_t(skin)].name);
+    setExtras(*root, ctx_.doc["skins"][std::size_t(skin)]);
     std::map<int, Ref<Group>> made;
     // Each joint and its ancestors, parents first (the hierarchy is acyclic: validated).
     auto make = [&](auto& self, int n) -> Ref<Group> {
