@@ -9,6 +9,9 @@ add_library(tessera_loaders
   src/gltf/GltfImporter.cpp
   src/gltf/GltfParse.cpp
   src/gltf/GltfValidate.cpp
+  src/gltf/GltfExtensions.cpp
+  src/gltf/GltfDataChecks.cpp
+  src/gltf/GltfSchemaChecks.cpp
   src/gltf/AccessorReader.cpp
   src/gltf/SceneBuilder.cpp
   src/gltf/MaterialMapping.cpp

@@ -1,43 +1,209 @@
-// A quick pass over the Khronos sample models of the corpus: every file either
-// imports or is refused with an ImportError — never another exception, never a
-// crash. (The full corpus, with expected outcomes, is a separate test.)
+// The real-world corpus test: every .gltf/.glb of ../shared/gltf-corpus (688
+// files, listed in its manifest.json) through importGltf() and one 64×64 frame,
+// each outcome judged by CorpusRun.h (valid files load or are refused only for
+// an unsupported required extension; invalid ones are refused; nothing throws
+// anything but ImportError, nothing takes longer than the per-file limit).
+// One TEST_CASE per corpus folder, so CTest runs them in parallel. Each writes a
+// TSV (file, expected, outcome, reason, seconds, validator error codes) to
+// <test output>/gltf-corpus/<folder>.tsv; the hidden "[corpus-table]" case runs
+// all folders and writes the markdown table docs/gltf-corpus-table.md carries:
+//
+//     loaders_tests "[corpus-table]"   →  <build>/tests/loaders/output/gltf-corpus/gltf-corpus-table.md
+#include "CorpusRun.h"
 #include "LoaderTestUtil.h"
 
 #include <algorithm>
+#include <fstream>
+#include <sstream>
 
 using namespace loaders_test;
 
-TEST_CASE("GltfCorpus: Khronos samples import or fail cleanly", "[loaders][corpus]") {
-    const auto root = corpus() / "khronos-sample-assets";
-    if (!std::filesystem::exists(root)) {
-        WARN("SKIPPED: corpus not found at " << root.string());
-        return;
+namespace {
+
+struct Folder {
+    const char* id;     ///< TSV name
+    const char* prefix; ///< corpus-relative path prefix
+};
+const Folder FOLDERS[] = {
+    {"khronos-sample-assets", "khronos-sample-assets/"},
+    {"khronos-asset-generator-Positive", "khronos-asset-generator/Positive/"},
+    {"khronos-asset-generator-Negative", "khronos-asset-generator/Negative/"},
+    {"khronos-validator-tests-base", "khronos-validator-tests/base/"},
+    {"khronos-validator-tests-ext", "khronos-validator-tests/ext/"},
+    {"tinygltf-models", "tinygltf-models/"},
+    {"assimp-gltf2", "assimp-gltf2/"},
+};
+
+struct Row {
+    CorpusFile file;
+    Outcome outcome;
+    Verdict verdict;
+};
+
+/// TSV fields must not contain tabs or newlines.
+std::string field(std::string s) {
+    std::replace(s.begin(), s.end(), '\t', ' ');
+    std::replace(s.begin(), s.end(), '\n', ' ');
+    std::replace(s.begin(), s.end(), '\r', ' ');
+    return s;
+}
+
+std::filesystem::path outputDir() {
+    const auto dir = std::filesystem::path(TESSERA_LOADERS_TEST_OUTPUT) / "gltf-corpus";
+    std::filesystem::create_directories(dir);
+    return dir;
+}
+
+void writeTsv(const std::filesystem::path& p, const std::vector<Row>& rows) {
+    std::ofstream out(p);
+    out << "file\texpected\toutcome\treason\tseconds\tvalidator_errors\tverdict\n";
+    for (const auto& r : rows) {
+        std::ostringstream seconds;
+        seconds.precision(3);
+        seconds << std::fixed << r.outcome.seconds;
+        out << field(r.file.file) << '\t' << (expectedOf(r.file) == Expected::Valid ? "valid" : "invalid") << '\t'
+            << r.verdict.outcome << '\t' << field(r.verdict.reason) << '\t' << seconds.str() << '\t'
+            << joined(r.file.errorCodes) << '\t' << (r.verdict.ok ? "ok" : "FAIL") << '\n';
     }
-    std::vector<std::filesystem::path> files;
+}
+
+/// Runs every manifest file under `folder`, checking each verdict and its time.
+std::vector<Row> runFolder(const std::filesystem::path& root, const std::vector<CorpusFile>& manifest,
+                           const Folder& folder) {
+    std::vector<Row> rows;
+    const double limit = perFileSecondsLimit();
+    for (const auto& f : manifest) {
+        if (f.file.rfind(folder.prefix, 0) != 0) continue;
+        Row r{f, importAndRender(root / f.file), {}};
+        r.verdict = judge(f, r.outcome);
+        INFO(f.file);
+        if (!r.verdict.ok) FAIL_CHECK(r.verdict.outcome << ": " << r.verdict.reason);
+        if (r.outcome.seconds > limit) {
+            FAIL_CHECK("took " << r.outcome.seconds << " s, more than " << limit << " s");
+            r.verdict.ok = false;
+        }
+        rows.push_back(std::move(r));
+    }
+    return rows;
+}
+
+bool corpusPresent(const std::filesystem::path& root) {
+    if (std::filesystem::exists(root / "manifest.json")) return true;
+    WARN("SKIPPED: corpus not found at " << root.string());
+    return false;
+}
+
+void testFolder(const Folder& folder) {
+    const auto root = corpus();
+    if (!corpusPresent(root)) return;
+    const auto rows = runFolder(root, readManifest(root), folder);
+    CHECK_FALSE(rows.empty());
+    writeTsv(outputDir() / (std::string(folder.id) + ".tsv"), rows);
+    int loaded = 0;
+    for (const auto& r : rows) loaded += r.outcome.status == Outcome::Loaded;
+    WARN(folder.prefix << ": " << rows.size() << " files, " << loaded << " loaded, " << rows.size() - std::size_t(loaded)
+                       << " refused");
+}
+
+// --- the markdown table --------------------------------------------------------------
+
+std::string cell(std::string s) {
+    std::string out;
+    for (char c : field(std::move(s))) {
+        if (c == '|') out += "\\|";
+        else out += c;
+    }
+    return out;
+}
+
+void writeTable(const std::filesystem::path& p, const std::vector<std::pair<Folder, std::vector<Row>>>& all) {
+    std::ofstream out(p);
+    out << "<!-- Generated by `loaders_tests \"[corpus-table]\"` (tests/loaders/GltfCorpusTest.cpp); "
+           "do not edit by hand. -->\n\n";
+    out << "| Folder | Files | Valid: loaded | Valid: refused (required extension) | Invalid: refused | "
+           "Invalid: loaded (tolerated) | Invalid: loaded (pending) | Wrong |\n"
+           "|---|---|---|---|---|---|---|---|\n";
+    constexpr int COLUMNS = 7;
+    int total[COLUMNS] = {};
+    for (const auto& [folder, rows] : all) {
+        int n[COLUMNS] = {};
+        for (const auto& r : rows) {
+            n[0]++;
+            const bool valid = expectedOf(r.file) == Expected::Valid;
+            if (!r.verdict.ok) n[6]++;
+            else if (valid && r.verdict.outcome == "loaded") n[1]++;
+            else if (valid) n[2]++;
+            else if (r.verdict.outcome == "refused") n[3]++;
+            else if (r.verdict.outcome == "loaded (tolerated)") n[4]++;
+            else n[5]++;
+        }
+        out << "| `" << folder.prefix << "` ";
+        for (int i = 0; i < COLUMNS; ++i) {
+            out << "| " << n[i] << ' ';
+            total[i] += n[i];
+        }
+        out << "|\n";
+    }
+    out << "| **all** ";
+    for (int t : total) out << "| **" << t << "** ";
+    out << "|\n\n";
+
+    out << "Valid assets that are refused, and why:\n\n| File | Reason |\n|---|---|\n";
+    for (const auto& [folder, rows] : all)
+        for (const auto& r : rows)
+            if (expectedOf(r.file) == Expected::Valid && r.outcome.status != Outcome::Loaded)
+                out << "| `" << cell(r.file.file) << "` | " << cell(r.verdict.reason) << " |\n";
+
+    out << "\nInvalid assets that load because every validator error they have is tolerated, lies inside an "
+           "extension the importer ignores, or is pending (skins, morph targets, animations: their checks come "
+           "with those features):\n\n"
+           "| File | Outcome | Validator errors |\n|---|---|---|\n";
+    for (const auto& [folder, rows] : all)
+        for (const auto& r : rows)
+            if (r.verdict.outcome.rfind("loaded (", 0) == 0)
+                out << "| `" << cell(r.file.file) << "` | " << r.verdict.outcome << " | "
+                    << cell(joined(r.file.errorCodes, ", ")) << " |\n";
+
+    out << "\nTolerated validator errors:\n\n| Code | Why a loader should accept it |\n|---|---|\n";
+    for (const auto& [code, why] : toleratedValidatorErrors()) out << "| `" << code << "` | " << cell(why) << " |\n";
+}
+
+} // namespace
+
+TEST_CASE("GltfCorpus: the manifest lists every .gltf/.glb of the corpus", "[loaders][corpus]") {
+    const auto root = corpus();
+    if (!corpusPresent(root)) return;
+    std::set<std::string> listed;
+    for (const auto& f : readManifest(root)) listed.insert(f.file);
+    std::set<std::string> onDisk;
     for (const auto& e : std::filesystem::recursive_directory_iterator(root)) {
         const auto ext = e.path().extension();
-        if (e.is_regular_file() && (ext == ".gltf" || ext == ".glb")) files.push_back(e.path());
+        if (e.is_regular_file() && (ext == ".gltf" || ext == ".glb"))
+            onDisk.insert(std::filesystem::relative(e.path(), root).generic_string());
     }
-    std::sort(files.begin(), files.end());
-    int loaded = 0, refused = 0;
-    for (const auto& f : files) {
-        INFO(f.string());
-        try {
-            auto r = tessera::loaders::importGltf(f);
-            CHECK(r.world);
-            CHECK_FALSE(r.cameras.empty());
-            CHECK(r.world->getActiveCamera() == r.cameras.front());
-            ++loaded;
-        } catch (const tessera::loaders::ImportError& e) {
-            ++refused;
-            const auto rel = std::filesystem::relative(f, root).string();
-            // Only the required extensions the slice lacks may refuse a sample model.
-            const bool expected = rel.find("Iridescence") != std::string::npos;
-            if (!expected) WARN("refused: " << e.what());
-        } catch (const std::exception& e) {
-            FAIL_CHECK("not an ImportError: " << e.what());
-        }
+    CHECK(listed == onDisk);
+    CHECK(listed.size() == 688);
+}
+
+TEST_CASE("GltfCorpus: khronos-sample-assets", "[loaders][corpus]") { testFolder(FOLDERS[0]); }
+TEST_CASE("GltfCorpus: khronos-asset-generator Positive", "[loaders][corpus]") { testFolder(FOLDERS[1]); }
+TEST_CASE("GltfCorpus: khronos-asset-generator Negative", "[loaders][corpus]") { testFolder(FOLDERS[2]); }
+TEST_CASE("GltfCorpus: khronos-validator-tests base", "[loaders][corpus]") { testFolder(FOLDERS[3]); }
+TEST_CASE("GltfCorpus: khronos-validator-tests ext", "[loaders][corpus]") { testFolder(FOLDERS[4]); }
+TEST_CASE("GltfCorpus: tinygltf-models", "[loaders][corpus]") { testFolder(FOLDERS[5]); }
+TEST_CASE("GltfCorpus: assimp-gltf2", "[loaders][corpus]") { testFolder(FOLDERS[6]); }
+
+TEST_CASE("GltfCorpus: write the markdown table of every folder", "[.][corpus-table]") {
+    const auto root = corpus();
+    if (!corpusPresent(root)) return;
+    const auto manifest = readManifest(root);
+    std::vector<std::pair<Folder, std::vector<Row>>> all;
+    std::vector<Row> every;
+    for (const auto& folder : FOLDERS) {
+        all.emplace_back(folder, runFolder(root, manifest, folder));
+        every.insert(every.end(), all.back().second.begin(), all.back().second.end());
     }
-    WARN(loaded << " loaded, " << refused << " refused of " << files.size());
-    CHECK(loaded > 0);
+    CHECK(every.size() == manifest.size());
+    writeTsv(outputDir() / "gltf-corpus.tsv", every);
+    writeTable(outputDir() / "gltf-corpus-table.md", all);
 }

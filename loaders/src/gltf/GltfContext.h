@@ -104,7 +104,9 @@ struct Context {
 // The phases (one file each).
 void readAssetFile(Context& ctx);    ///< GltfParse.cpp: bytes, GLB chunks, JSON
 void validate(Context& ctx);         ///< GltfValidate.cpp: every check with its JSON path
+void checkSchema(Context& ctx);      ///< GltfSchemaChecks.cpp: schema rules, called by validate
 void parseWithTinyGltf(Context& ctx); ///< GltfParse.cpp: tinygltf + OIIO image hook
+void checkData(Context& ctx);         ///< GltfDataChecks.cpp: the accessors' values
 ImportResult buildScene(Context& ctx); ///< SceneBuilder.cpp
 
 } // namespace tessera::loaders::gltf

@@ -34,6 +34,7 @@ ImportResult importGltf(const std::filesystem::path& file, const ImportOptions& 
         gltf::restoreIndices(ctx);
         gltf::decodeMeshoptViews(ctx);
         gltf::decodeDracoPrimitives(ctx);
+        gltf::checkData(ctx);
         ImportResult result = gltf::buildScene(ctx);
         result.diagnostics = std::move(diagnostics);
         return result;

@@ -67,6 +67,9 @@ void splitGlb(Context& ctx) {
                                           std::to_string(jsonLength) + " bytes ends after the file's " +
                                           std::to_string(length) + " bytes");
     }
+    if (jsonLength % 4 != 0)
+        ctx.fail(Kind::Malformed, "", "the GLB JSON chunk has length " + std::to_string(jsonLength) +
+                                          ", not a multiple of 4");
     ctx.jsonOffset = 20;
     ctx.jsonSize = jsonLength;
     std::size_t at = 20 + std::size_t(jsonLength);
@@ -85,6 +88,11 @@ void splitGlb(Context& ctx) {
                                               " bytes, but the file ends after " +
                                               std::to_string(length - at - 8));
         }
+        if (chunkLength % 4 != 0)
+            ctx.fail(Kind::Malformed, "", "the GLB chunk at offset " + std::to_string(at) + " has length " +
+                                              std::to_string(chunkLength) + ", not a multiple of 4");
+        if (chunkType == CHUNK_BIN && !first)
+            ctx.fail(Kind::Malformed, "", "the GLB has a second BIN chunk at offset " + std::to_string(at));
         if (chunkType == CHUNK_BIN && first) {
             ctx.hasBin = true;
             ctx.binOffset = at + 8;

@@ -758,6 +758,7 @@ void validate(Context& ctx) {
     Validator(ctx).run();
     ctx.m3g = std::make_shared<m3g::Document>(m3g::parseM3gExtension(ctx));
     validateNodeVisibility(ctx);
+    checkSchema(ctx);
 }
 
 } // namespace tessera::loaders::gltf
