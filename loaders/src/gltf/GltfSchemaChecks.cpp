@@ -16,6 +16,8 @@
 //   non-unit node rotations                                   [ROTATION_NON_UNIT]
 //   references of skins, animations, morph targets            [UNRESOLVED_REFERENCE]
 //   negative KHR_materials_emissive_strength                  [VALUE_NOT_IN_RANGE]
+//   a material's texCoord set the primitive lacks             [MESH_PRIMITIVE_TOO_FEW_TEXCOORDS]
+//   KHR_lights_punctual without lights                        [UNDEFINED_PROPERTY]
 // What the corpus test tolerates instead (empty arrays, undeclared extensions, …)
 // is listed with reasons in tests/loaders/CorpusRun.h.
 #include "GltfContext.h"
@@ -45,6 +47,7 @@ public:
         nodes();
         references();
         emissiveStrength();
+        lightsRoot();
     }
 
 private:
@@ -207,13 +210,13 @@ private:
                     if (!validAttribute(it.key(), prefix, n))
                         ctx.fail(Kind::Malformed, ap, "invalid attribute name '" + it.key() + "'");
                     if (!prefix.empty()) indexed[prefix].insert(n);
-                    if (it.key()[0] == '_' || !it.value().is_number_unsigned()) continue;
+                    if (!it.value().is_number_unsigned()) continue;
                     const json& acc = accessors[std::size_t(it.value().get<std::uint64_t>())];
                     const json* ct = member(acc, "componentType");
                     const json* type = member(acc, "type");
                     if (ct && ct->is_number_integer() && ct->get<std::int64_t>() == 5125)
                         ctx.fail(Kind::Malformed, ap, "vertex attributes cannot be UNSIGNED_INT");
-                    if (!type || !type->is_string()) continue;
+                    if (!type || !type->is_string() || it.key()[0] == '_') continue;
                     const std::string t = type->get<std::string>();
                     const char* want = requiredType(it.key());
                     const bool colour = prefix == "COLOR";
@@ -226,6 +229,7 @@ private:
                     if (*set.rbegin() != long(set.size()) - 1)
                         ctx.fail(Kind::Malformed, p + "/attributes",
                                  prefix + "_n attributes must be numbered from 0 without gaps");
+                texCoordSets((*prims)[k], indexed.count("TEXCOORD") ? indexed["TEXCOORD"].size() : 0, p);
                 if (const json* targets = member((*prims)[k], "targets"); targets && targets->is_array())
                     for (std::size_t t = 0; t < targets->size(); ++t) {
                         if (!(*targets)[t].is_object()) continue;
@@ -240,6 +244,31 @@ private:
                     }
             }
         }
+    }
+
+    /// Every texture of the primitive's material reads a TEXCOORD_n the primitive has.
+    void texCoordSets(const json& prim, std::size_t sets, const std::string& p) const {
+        const json* mi = member(prim, "material");
+        if (!mi || !mi->is_number_unsigned()) return;
+        const json& mat = array("materials")[std::size_t(mi->get<std::uint64_t>())];
+        auto check = [&](const json* info) {
+            if (!info || !info->is_object()) return;
+            std::uint64_t set = 0;
+            if (const json* t = member(*info, "texCoord"); t && t->is_number_unsigned()) set = t->get<std::uint64_t>();
+            if (const json* ext = member(*info, "extensions"))
+                if (const json* tt = member(*ext, "KHR_texture_transform"))
+                    if (const json* t = member(*tt, "texCoord"); t && t->is_number_unsigned())
+                        set = t->get<std::uint64_t>();
+            if (set >= sets)
+                ctx.fail(Kind::Malformed, p + "/material",
+                         "the material reads TEXCOORD_" + std::to_string(set) + ", the primitive has " +
+                             std::to_string(sets) + " texture coordinate set(s)");
+        };
+        if (const json* pbr = member(mat, "pbrMetallicRoughness")) {
+            check(member(*pbr, "baseColorTexture"));
+            check(member(*pbr, "metallicRoughnessTexture"));
+        }
+        for (const char* key : {"normalTexture", "occlusionTexture", "emissiveTexture"}) check(member(mat, key));
     }
 
     void nodes() const {
@@ -304,6 +333,13 @@ private:
                 if (const json* t = member((*channels)[c], "target")) reference(*t, "node", cp + "/target", "nodes");
             }
         }
+    }
+
+    void lightsRoot() const {
+        const json* ext = member(d, "extensions");
+        const json* lp = ext ? member(*ext, "KHR_lights_punctual") : nullptr;
+        if (lp && !member(*lp, "lights"))
+            ctx.fail(Kind::Malformed, "/extensions/KHR_lights_punctual", "required property 'lights' is missing");
     }
 
     void emissiveStrength() const {
