@@ -210,7 +210,9 @@ inline Verdict judge(const CorpusFile& f, const Outcome& o) {
         return v;
     v.ok = true;
     v.outcome = o.status == Outcome::Loaded ? "loaded (listed)" : "refused (listed)";
-    v.reason = it->second + (o.status == Outcome::Loaded ? "" : " — " + o.message);
+    v.reason = it->second + (o.status == Outcome::Loaded ? std::string()
+                                                         : " — " + std::string(kindName(o.kind)) + ": " +
+                                                               (o.jsonPath.empty() ? "" : o.jsonPath + ": ") + o.problem);
     return v;
 }
 
