@@ -32,4 +32,5 @@ if(TARGET tessera-render)
 endif()
 tessera_set_warnings(loaders_tests)
 catch_discover_tests(loaders_tests TEST_PREFIX "loaders: "
-  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+  PROPERTIES ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
