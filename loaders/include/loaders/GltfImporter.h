@@ -20,10 +20,12 @@
 #include <engine/Light.h>
 #include <engine/World.h>
 
+#include <cstddef>
 #include <cstdint>
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <span>
 #include <vector>
 
 namespace tessera::loaders {
@@ -101,6 +103,15 @@ struct ImportResult {
     std::shared_ptr<const StoredPose> storedPose;
 };
 
+/// Imports the .gltf or .glb at `file` (the GLB magic decides, not the extension).
+/// Throws ImportError (file, JSON path, problem) on any bad input or limit exceeded.
 ImportResult importGltf(const std::filesystem::path& file, const ImportOptions& options = {});
+
+/// Imports a .gltf's JSON or a whole .glb held in memory (`bytes` is copied; the
+/// limits apply to it as to a file). `nameAndFolder` stands for the file: it names
+/// the asset in messages and its folder is where relative URIs are resolved and
+/// confined; it need not exist. Throws ImportError as the file overload does.
+ImportResult importGltf(std::span<const std::byte> bytes, const std::filesystem::path& nameAndFolder,
+                        const ImportOptions& options = {});
 
 } // namespace tessera::loaders

@@ -15,6 +15,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -103,6 +104,8 @@ struct Context {
 
 // The phases (one file each).
 void readAssetFile(Context& ctx);    ///< GltfParse.cpp: bytes, GLB chunks, JSON
+/// GltfParse.cpp: as readAssetFile, from bytes held in memory (the in-memory importGltf).
+void useAssetBytes(Context& ctx, std::span<const std::byte> bytes);
 void validate(Context& ctx);         ///< GltfValidate.cpp: every check with its JSON path
 void checkSchema(Context& ctx);      ///< GltfSchemaChecks.cpp: schema rules, called by validate
 void parseWithTinyGltf(Context& ctx); ///< GltfParse.cpp: tinygltf + OIIO image hook

@@ -23,11 +23,13 @@ Context::Context(const std::filesystem::path& f, const ImportOptions& o, Diagnos
 
 } // namespace gltf
 
-ImportResult importGltf(const std::filesystem::path& file, const ImportOptions& options) {
-    Diagnostics diagnostics;
-    gltf::Context ctx(file, options, diagnostics);
+namespace {
+
+/// The phases after `read` has filled ctx.bytes and parsed the JSON, with every
+/// exception that is not an ImportError turned into one naming the file.
+template <class Read> ImportResult runPhases(gltf::Context& ctx, Diagnostics& diagnostics, Read read) {
     try {
-        gltf::readAssetFile(ctx);
+        read();
         gltf::validate(ctx);
         gltf::rewriteForTinyGltf(ctx);
         gltf::parseWithTinyGltf(ctx);
@@ -48,6 +50,21 @@ ImportResult importGltf(const std::filesystem::path& file, const ImportOptions& 
     } catch (const std::exception& e) {
         throw ImportError(ImportError::Kind::Malformed, ctx.name, "", std::string("unexpected error: ") + e.what());
     }
+}
+
+} // namespace
+
+ImportResult importGltf(const std::filesystem::path& file, const ImportOptions& options) {
+    Diagnostics diagnostics;
+    gltf::Context ctx(file, options, diagnostics);
+    return runPhases(ctx, diagnostics, [&] { gltf::readAssetFile(ctx); });
+}
+
+ImportResult importGltf(std::span<const std::byte> bytes, const std::filesystem::path& nameAndFolder,
+                        const ImportOptions& options) {
+    Diagnostics diagnostics;
+    gltf::Context ctx(nameAndFolder, options, diagnostics);
+    return runPhases(ctx, diagnostics, [&] { gltf::useAssetBytes(ctx, bytes); });
 }
 
 } // namespace tessera::loaders

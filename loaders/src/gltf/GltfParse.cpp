@@ -239,6 +239,9 @@ std::string firstLine(const std::string& s) {
     return line.empty() ? std::string("tinygltf failed without a message") : line;
 }
 
+/// The bytes are in ctx.bytes: GLB or JSON (by the magic), then the JSON parse.
+void splitAndParse(Context& ctx);
+
 } // namespace
 
 void readAssetFile(Context& ctx) {
@@ -257,7 +260,25 @@ void readAssetFile(Context& ctx) {
     ctx.bytes.resize(size);
     in.read(reinterpret_cast<char*>(ctx.bytes.data()), std::streamsize(size));
     if (!in && size > 0) ctx.fail(Kind::Io, "", "read error");
+    splitAndParse(ctx);
+}
 
+void useAssetBytes(Context& ctx, std::span<const std::byte> bytes) {
+    const std::size_t size = bytes.size();
+    if (std::int64_t(size) > ctx.options.maxFileBytes || size >= (1ull << 32)) {
+        ctx.fail(Kind::LimitExceeded, "", "the file is " + std::to_string(size) +
+                                              " bytes, more than maxFileBytes (" +
+                                              std::to_string(ctx.options.maxFileBytes) + ")");
+    }
+    ctx.bytes.resize(size);
+    if (size > 0) std::memcpy(ctx.bytes.data(), bytes.data(), size);
+    splitAndParse(ctx);
+}
+
+namespace {
+
+void splitAndParse(Context& ctx) {
+    const std::size_t size = ctx.bytes.size();
     // The magic decides, not the extension (glTF 2.0 §4.4.2).
     ctx.isGlb = size >= 4 && readU32(ctx.bytes, 0) == GLB_MAGIC;
     if (ctx.isGlb) {
@@ -269,6 +290,8 @@ void readAssetFile(Context& ctx) {
     }
     parseJson(ctx);
 }
+
+} // namespace
 
 void parseWithTinyGltf(Context& ctx) {
     tinygltf::TinyGLTF loader;
