@@ -32,6 +32,7 @@ add_library(tessera_loaders
   src/gltf/AnimationPointer.cpp
   src/gltf/StoredPose.cpp
   src/gltf/Extras.cpp
+  src/gltf/JsonDepth.cpp
 )
 add_library(tessera::loaders ALIAS tessera_loaders)
 # Compressed mesh data (KHR_draco_mesh_compression, EXT_meshopt_compression):

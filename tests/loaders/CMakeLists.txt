@@ -17,6 +17,7 @@ add_executable(loaders_tests
   GltfM3gErrorsTest.cpp
   GltfAnimationPointerTest.cpp
   GltfExtrasTest.cpp
+  GltfHostileTest.cpp
 )
 # meshoptimizer's encoder builds the EXT_meshopt_compression test files.
 find_package(meshoptimizer REQUIRED CONFIG)

@@ -11,6 +11,7 @@
 #include <tiny_gltf.h>
 
 #include <cstdint>
+#include <deque>
 #include <filesystem>
 #include <map>
 #include <memory>
@@ -71,7 +72,9 @@ struct Context {
     json doc;
 
     // Validate phase: what the file callbacks may read.
-    std::map<std::string, std::int64_t> bufferFileLengths; ///< normalised path → byteLength
+    /// normalised path → the byteLength of each buffer naming it, in buffer order
+    /// (tinygltf reads the buffers in order; several buffers may share a file).
+    std::map<std::string, std::deque<std::int64_t>> bufferFileLengths;
     struct ImageSource {
         std::string jsonPath; ///< /images/i/uri or /images/i/bufferView
         std::string display;  ///< the file name, "bufferView 3" or "data URI"
@@ -108,6 +111,9 @@ void readAssetFile(Context& ctx);    ///< GltfParse.cpp: bytes, GLB chunks, JSON
 void useAssetBytes(Context& ctx, std::span<const std::byte> bytes);
 void validate(Context& ctx);         ///< GltfValidate.cpp: every check with its JSON path
 void checkSchema(Context& ctx);      ///< GltfSchemaChecks.cpp: schema rules, called by validate
+/// JsonDepth.cpp: refuses JSON nested deeper than MAX_JSON_DEPTH (before any parser runs).
+inline constexpr int MAX_JSON_DEPTH = 256;
+void checkJsonDepth(const Context& ctx);
 void parseWithTinyGltf(Context& ctx); ///< GltfParse.cpp: tinygltf + OIIO image hook
 void checkData(Context& ctx);         ///< GltfDataChecks.cpp: the accessors' values
 ImportResult buildScene(Context& ctx); ///< SceneBuilder.cpp

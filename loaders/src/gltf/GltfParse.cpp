@@ -141,14 +141,26 @@ void parseJson(Context& ctx) {
     if (!ctx.doc.is_object()) ctx.fail(Kind::Malformed, "", "the JSON root is not an object");
 }
 
+/// tinygltf looks for a URI's file at JoinPath(base, uri), base the folder or ".";
+/// for an absolute URI (allowOutsideAssetFolder) that is "<base>//<absolute path>",
+/// which would be read as a path below base: the URI's own path is after "<base>/".
+fs::path unjoin(const Context& ctx, const std::string& path) {
+    for (std::string base : {ctx.folder.string(), std::string(".")}) {
+        if (base.empty() || base.back() != '/') base += '/';
+        if (path.size() > base.size() + 1 && path.compare(0, base.size(), base) == 0 && path[base.size()] == '/')
+            return fs::path(path.substr(base.size()));
+    }
+    return fs::path(path);
+}
+
 // FsCallbacks: tinygltf joins the asset's folder (or ".") with the decoded URI
 // and asks whether the file exists before reading it.
 bool fileExists(const std::string& path, void* user) {
     auto& ctx = *static_cast<Context*>(user);
     try {
         std::error_code ec;
-        return ctx.resolver.allows(fs::path(path)) &&
-               fs::is_regular_file(ctx.resolver.normalise(fs::path(path)), ec);
+        const fs::path p = unjoin(ctx, path);
+        return ctx.resolver.allows(p) && fs::is_regular_file(ctx.resolver.normalise(p), ec);
     } catch (...) {
         return false;
     }
@@ -160,7 +172,7 @@ bool readWholeFile(std::vector<unsigned char>* out, std::string* err, const std:
                    void* user) {
     auto& ctx = *static_cast<Context*>(user);
     try {
-        const fs::path p = ctx.resolver.normalise(fs::path(path));
+        const fs::path p = ctx.resolver.normalise(unjoin(ctx, path));
         if (!ctx.resolver.allows(p)) {
             if (err) *err = "outside the asset's folder";
             return false;
@@ -186,8 +198,11 @@ bool readWholeFile(std::vector<unsigned char>* out, std::string* err, const std:
         // tinygltf wants a buffer file to be exactly byteLength long; the spec only
         // asks it to be at least that long, so a longer one is cut (already validated).
         std::size_t keep = size;
-        if (auto it = ctx.bufferFileLengths.find(p.string()); it != ctx.bufferFileLengths.end())
-            keep = std::min<std::size_t>(keep, std::size_t(it->second));
+        if (auto it = ctx.bufferFileLengths.find(p.string());
+            it != ctx.bufferFileLengths.end() && !it->second.empty()) {
+            keep = std::min<std::size_t>(keep, std::size_t(it->second.front()));
+            it->second.pop_front();
+        }
         out->resize(keep);
         in.read(reinterpret_cast<char*>(out->data()), std::streamsize(keep));
         if (!in) {
@@ -288,6 +303,7 @@ void splitAndParse(Context& ctx) {
         ctx.jsonOffset = 0;
         ctx.jsonSize = size;
     }
+    checkJsonDepth(ctx);
     parseJson(ctx);
 }
 

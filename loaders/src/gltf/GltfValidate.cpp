@@ -74,19 +74,20 @@ const char* componentName(std::int64_t t) {
     }
 }
 
-/// Decoded size of a base64 payload, or -1 when it is not base64.
+/// Decoded size of a base64 payload, or -1 when it is not base64 (RFC 4648 §4:
+/// '=' only as the final padding, which completes a group of 4; no lone 6 bits).
 std::int64_t base64Size(std::string_view payload) {
     std::size_t n = payload.size();
-    for (char c : payload) {
-        const bool ok = std::isalnum(static_cast<unsigned char>(c)) || c == '+' || c == '/' || c == '=';
-        if (!ok) return -1;
-    }
     std::size_t pad = 0;
     while (n > 0 && payload[n - 1] == '=') {
         --n;
         ++pad;
     }
-    if (pad > 2) return -1;
+    for (char c : payload.substr(0, n)) {
+        const bool ok = std::isalnum(static_cast<unsigned char>(c)) || c == '+' || c == '/';
+        if (!ok) return -1;
+    }
+    if (pad > 2 || n % 4 == 1 || (pad > 0 && (n + pad) % 4 != 0)) return -1;
     return std::int64_t(n * 3 / 4);
 }
 
@@ -332,10 +333,13 @@ private:
             } else {
                 fs::path file;
                 actual = fileUri(uri->get<std::string>(), p + "/uri", &file);
-                ctx.bufferFileLengths.emplace(file.string(), length);
+                ctx.bufferFileLengths[file.string()].push_back(length);
                 source = "file '" + file.filename().string() + "'";
             }
-            if (actual < length) {
+            // A data URI holds exactly byteLength bytes (tinygltf insists on it too);
+            // a file or BIN chunk may be longer.
+            const bool exact = uri && UriResolver::isDataUri(uri->get<std::string>());
+            if (actual < length || (exact && actual != length)) {
                 ctx.fail(Kind::Malformed, p + "/byteLength",
                          "buffer declares " + std::to_string(length) + " bytes, " + source + " has " +
                              std::to_string(actual));

@@ -2,6 +2,7 @@
 #include "UriResolver.h"
 
 #include <cctype>
+#include <system_error>
 
 namespace tessera::loaders::gltf {
 
@@ -39,12 +40,31 @@ fs::path UriResolver::normalise(const fs::path& path) const {
     return (path.is_absolute() ? path : folder_ / path).lexically_normal();
 }
 
-bool UriResolver::allows(const fs::path& path) const {
-    if (allowOutside_) return true;
-    const fs::path rel = normalise(path).lexically_relative(folder_);
+namespace {
+
+/// Is `path` strictly below `folder` (both absolute and lexically normal)?
+bool below(const fs::path& path, const fs::path& folder) {
+    const fs::path rel = path.lexically_relative(folder);
     if (rel.empty()) return false;
     const auto first = *rel.begin();
     return first != ".." && first != ".";
+}
+
+} // namespace
+
+bool UriResolver::staysInsideThroughLinks(const fs::path& path) const {
+    // What the OS opens: every symbolic link along the path resolved (the part
+    // that does not exist yet is kept as written), compared with the folder
+    // resolved the same way (it may itself be reached through a link).
+    std::error_code ec, folderEc;
+    const fs::path real = fs::weakly_canonical(normalise(path), ec);
+    const fs::path realFolder = fs::weakly_canonical(folder_, folderEc);
+    return !ec && !folderEc && below(real, realFolder);
+}
+
+bool UriResolver::allows(const fs::path& path) const {
+    if (allowOutside_) return true;
+    return below(normalise(path), folder_) && staysInsideThroughLinks(path);
 }
 
 UriResolver::Result UriResolver::resolve(const std::string& uri) const {
@@ -80,8 +100,12 @@ UriResolver::Result UriResolver::resolve(const std::string& uri) const {
         return r;
     }
     r.path = normalise(p);
-    if (!allows(r.path)) {
+    if (allowOutside_) return r;
+    if (!below(r.path, folder_)) {
         r.problem = "URI '" + *decoded + "' leaves the asset's folder";
+        r.forbidden = true;
+    } else if (!staysInsideThroughLinks(r.path)) {
+        r.problem = "URI '" + *decoded + "' leads outside the asset's folder through a symbolic link";
         r.forbidden = true;
     }
     return r;

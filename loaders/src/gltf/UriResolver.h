@@ -3,7 +3,8 @@
 // (RFC 3986) and must stay inside the asset's folder: no scheme (http:, file:…;
 // never allowed), no absolute path and no ".." that leaves the folder after
 // normalisation (both allowed with ImportOptions::allowOutsideAssetFolder).
-// Symbolic links inside the folder are followed as the OS does.
+// Symbolic links are followed as the OS does, and the file they lead to must be
+// inside the folder too (unless allowOutsideAssetFolder).
 #pragma once
 
 #include <filesystem>
@@ -33,6 +34,9 @@ public:
     static std::optional<std::string> percentDecode(std::string_view s);
 
 private:
+    /// Does `path` stay inside the folder once symbolic links are resolved?
+    bool staysInsideThroughLinks(const std::filesystem::path& path) const;
+
     std::filesystem::path folder_;
     bool allowOutside_;
 };
