@@ -364,11 +364,12 @@ private:
         for (const auto& [semantic, accessor] : prim.attributes) {
             if (semantic == "POSITION") continue;
             const std::string ap = attrPath(semantic);
+            const int index = accessor; // clang 14 cannot capture a structured binding
             auto read = [&]() {
-                AccessorData a = readAccessor(ctx, accessor);
+                AccessorData a = readAccessor(ctx, index);
                 if (a.count != vertexCount)
                     ctx.fail(Kind::Malformed, ap,
-                             "accessor " + std::to_string(accessor) + " has " + std::to_string(a.count) +
+                             "accessor " + std::to_string(index) + " has " + std::to_string(a.count) +
                                  " elements, POSITION has " + std::to_string(vertexCount));
                 return a;
             };
