@@ -8,6 +8,7 @@ list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(ProjOptions)
 include(ProjWarnings)
 include(ProjSanitizers)
+include(ProjFuzz)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -36,6 +37,10 @@ endif()
 if(TESSERA_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+if(TESSERA_FUZZ)
+  add_subdirectory(tests/fuzz) # the libFuzzer targets (clang, TESSERA_FUZZ=ON)
 endif()
 
 if(TESSERA_BUILD_EXAMPLES)

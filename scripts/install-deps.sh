@@ -9,6 +9,7 @@ packages=(
   libtinygltf-dev nlohmann-json3-dev libglm-dev libopenimageio-dev catch2
   libosmesa6-dev
   libdraco-dev libmeshoptimizer-dev
+  clang libclang-rt-14-dev
 )
 
 missing=()

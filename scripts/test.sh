@@ -4,17 +4,22 @@
 #   release  — Release, every test                          (build/release)
 #   asan     — AddressSanitizer + UBSan, every test          (build/asan)
 #   tsan     — ThreadSanitizer, the multithreaded tests      (build/tsan)
+# and a fourth stage, the glTF importer's libFuzzer target for 120 s (build/fuzz,
+# clang; a crash, leak or hang fails it, the input is kept in build/fuzz/tests/fuzz/crashes).
 #
-#   scripts/test.sh                 all three (what CI runs)
+#   scripts/test.sh                 all four (what CI runs)
 #   scripts/test.sh --quick         the Release build only
+#   scripts/test.sh --fuzz          the fuzz stage only
 #   scripts/test.sh [--quick] -- ARGS   extra ctest arguments, e.g. -- -R rasterizer
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 quick=0
+fuzz_only=0
 ctest_args=()
 while [ $# -gt 0 ]; do
   case "$1" in
     --quick) quick=1 ;;
+    --fuzz) fuzz_only=1 ;;
     --) shift; ctest_args=("$@"); break ;;
     *) ctest_args+=("$1") ;;
   esac
@@ -38,6 +43,22 @@ run() { # name, ctest filter (may be empty), build targets (may be empty), cmake
   (cd "$build" && ctest --output-on-failure --parallel "$jobs" --timeout 900 "${f[@]}" "${ctest_args[@]}")
 }
 
+fuzz() { # only the fuzzer, with clang; everything it links is instrumented (cmake/ProjFuzz.cmake)
+  local build="$root/build/fuzz"
+  echo "== fuzz: configure and build (clang, libFuzzer + ASan + UBSan)"
+  cmake -S "$root" -B "$build" -G Ninja -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+    -DTESSERA_WARNINGS_AS_ERRORS=ON -DTESSERA_FUZZ=ON -DTESSERA_BUILD_TESTS=OFF -DTESSERA_BUILD_SAMPLES=OFF \
+    -DTESSERA_BUILD_BENCHMARKS=OFF -DTESSERA_BUILD_EXAMPLES=OFF -DTESSERA_BUILD_TOOLS=OFF \
+    -DTESSERA_MESA_REFERENCE=OFF
+  cmake --build "$build" --parallel "$jobs" --target tessera-fuzz-gltf
+  "$root/scripts/fuzz-gltf.sh" "$build" 120
+}
+
+if [ "$fuzz_only" -eq 1 ]; then
+  fuzz
+  exit 0
+fi
+
 run release "" "" -DCMAKE_BUILD_TYPE=Release
 if [ "$quick" -eq 0 ]; then
   # halt_on_error: a sanitizer report fails the test that caused it.
@@ -50,4 +71,5 @@ if [ "$quick" -eq 0 ]; then
   export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1"
   run tsan "^(rasterizer|render|stability):" "rasterizer_tests render_tests stability_tests" \
       "${san[@]}" -DTESSERA_TSAN=ON
+  fuzz
 fi
