@@ -6,6 +6,7 @@ add_library(tessera_loaders
   src/ImportError.cpp
   src/Diagnostics.cpp
   src/image/OiioImageIO.cpp
+  src/image/PngIccStrip.cpp
   src/gltf/GltfImporter.cpp
   src/gltf/GltfParse.cpp
   src/gltf/GltfValidate.cpp

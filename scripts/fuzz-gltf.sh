@@ -13,6 +13,8 @@ dir="$build/tests/fuzz"
 mkdir -p "$dir/corpus" "$dir/crashes"
 echo "== fuzz: tessera-fuzz-gltf for ${seconds}s ($(ls "$dir/seeds" | wc -l) seeds, $(ls "$dir/corpus" | wc -l) inputs kept from earlier runs)"
 status=0
+# Known leaks in uninstrumented libraries (each entry says why).
+export LSAN_OPTIONS="suppressions=$root/tests/fuzz/lsan-oiio.supp${LSAN_OPTIONS:+:$LSAN_OPTIONS}"
 # corpus/ first: libFuzzer adds the inputs it finds there; seeds/ is only read.
 # -timeout: one input taking longer is a hang; -rss_limit_mb also caps single
 # allocations (malloc_limit_mb defaults to it); leaks are reported (detect_leaks).

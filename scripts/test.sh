@@ -46,7 +46,9 @@ run() { # name, ctest filter (may be empty), build targets (may be empty), cmake
 fuzz() { # only the fuzzer, with clang; everything it links is instrumented (cmake/ProjFuzz.cmake)
   local build="$root/build/fuzz"
   echo "== fuzz: configure and build (clang, libFuzzer + ASan + UBSan)"
-  cmake -S "$root" -B "$build" -G Ninja -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  # -O1 with line tables: quick to compile, fast enough to fuzz, stack traces with lines.
+  cmake -S "$root" -B "$build" -G Ninja -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=Debug \
+    "-DCMAKE_CXX_FLAGS_DEBUG=-O1 -gline-tables-only" \
     -DTESSERA_WARNINGS_AS_ERRORS=ON -DTESSERA_FUZZ=ON -DTESSERA_BUILD_TESTS=OFF -DTESSERA_BUILD_SAMPLES=OFF \
     -DTESSERA_BUILD_BENCHMARKS=OFF -DTESSERA_BUILD_EXAMPLES=OFF -DTESSERA_BUILD_TOOLS=OFF \
     -DTESSERA_MESA_REFERENCE=OFF

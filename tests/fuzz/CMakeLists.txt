@@ -11,6 +11,7 @@ target_link_options(tessera-fuzz-gltf PRIVATE -fsanitize=fuzzer)
 set(_fuzz_assets "${CMAKE_CURRENT_BINARY_DIR}/assets")
 target_compile_definitions(tessera-fuzz-gltf PRIVATE TESSERA_FUZZ_ASSET_DIR="${_fuzz_assets}")
 tessera_set_warnings(tessera-fuzz-gltf)
+tessera_fuzz_ubsan(tessera-fuzz-gltf tessera_loaders) # the code that reads the hostile bytes
 
 file(MAKE_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/corpus")
 file(REMOVE_RECURSE "${_fuzz_assets}" "${CMAKE_CURRENT_BINARY_DIR}/seeds")

@@ -193,6 +193,28 @@ TEST_CASE("GltfHostile: maxTotalBytes counts every buffer and image", "[loaders]
     CHECK_NOTHROW(importJson(d, data("hostile.gltf"), o));
 }
 
+TEST_CASE("GltfHostile: decoded pixels count towards maxTotalBytes", "[loaders][gltf][hostile]") {
+    // Three images naming one small PNG: the files fit the limit, their pixels do not.
+    const fs::path dir = outputDir("many-images");
+    fs::copy_file(data("triangle.bin"), dir / "triangle.bin");
+    std::vector<std::uint8_t> pixels(16 * 16 * 4, 200);
+    tessera::loaders::writeImage(tessera::Image2D(tessera::Image2D::RGBA, 16, 16, pixels), dir / "small.png");
+    const std::int64_t png = std::int64_t(fs::file_size(dir / "small.png"));
+    json d = textured("small.png");
+    d["images"].push_back({{"uri", "small.png"}});
+    d["images"].push_back({{"uri", "small.png"}});
+    const std::int64_t files = 44 + 3 * png, decoded = 16 * 16 * 4;
+    ImportOptions o;
+    o.maxTotalBytes = files + 2 * decoded - 1; // the second image's pixels cross it
+    const auto e = refusal(d, dir / "scene.gltf", o);
+    CHECK(e.kind() == Kind::LimitExceeded);
+    CHECK(e.jsonPath() == "/images/1/uri");
+    CHECK(e.problem() == "image 'small.png': buffers and images need " + std::to_string(files + 2 * decoded) +
+                             " bytes, more than maxTotalBytes (" + std::to_string(o.maxTotalBytes) + ")");
+    o.maxTotalBytes = files + 3 * decoded;
+    CHECK_NOTHROW(importJson(d, dir / "scene.gltf", o));
+}
+
 TEST_CASE("GltfHostile: maxFileBytes applies to the files a URI names", "[loaders][gltf][hostile]") {
     ImportOptions o;
     // The limit lets the JSON itself through; the buffer file is one byte larger.
@@ -427,4 +449,32 @@ TEST_CASE("GltfHostile: JSON nested deeper than 256 levels is refused before tin
     for (int k = 0; k < 253; ++k) nested = json::array({nested}); // 254 arrays below root and extras: 256 levels
     d["extras"]["deep"] = nested;
     CHECK_NOTHROW(importJson(d, data("hostile.gltf")));
+}
+
+TEST_CASE("GltfHostile: PNG colour profiles are not given to OpenImageIO", "[loaders][gltf][hostile]") {
+    // OpenImageIO 2.4 overflowed a heap buffer decoding a malformed iCCP profile
+    // (found by the fuzzer; data/fuzz_png_iccp_overflow.glb is its input, run it in
+    // an ASan build). The importer refuses or loads it; nothing else may happen.
+    const std::string file = data("fuzz_png_iccp_overflow.glb").string();
+    try {
+        tessera::loaders::importGltf(file);
+    } catch (const ImportError& e) {
+        CHECK(e.file() == file);
+    }
+    // A PNG with a garbage iCCP chunk after IHDR decodes to the pixels it holds.
+    const fs::path dir = outputDir("iccp");
+    std::vector<std::uint8_t> pixels(3 * 2 * 4);
+    for (std::size_t i = 0; i < pixels.size(); ++i) pixels[i] = std::uint8_t(7 * i + 1);
+    tessera::loaders::writeImage(tessera::Image2D(tessera::Image2D::RGBA, 3, 2, pixels), dir / "plain.png");
+    const std::string plain = fileBytes(dir / "plain.png");
+    const std::size_t afterIhdr = 8 + 8 + 13 + 4;
+    REQUIRE(plain.substr(12, 4) == "IHDR");
+    // iCCP: profile name, NUL, compression method 0, then a "compressed profile" of
+    // zlib header + bytes that claim a profile far larger than they are.
+    const std::string iccp = pngChunk("iCCP", std::string("evil\0\0", 6) + "\x78\x9c" + std::string(64, '\xff'));
+    const std::string evil = plain.substr(0, afterIhdr) + iccp + plain.substr(afterIhdr);
+    const auto decoded = tessera::loaders::readImage(
+        std::span(reinterpret_cast<const std::uint8_t*>(evil.data()), evil.size()), "mem", "/images/0");
+    CHECK(decoded->getWidth() == 3);
+    CHECK(decoded->pixels() == pixels);
 }

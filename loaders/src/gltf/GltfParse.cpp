@@ -236,6 +236,11 @@ bool loadImage(tinygltf::Image* image, const int index, std::string* err, std::s
         image->component = Image2D::bytesPerPixel(decoded->getFormat());
         image->bits = 8;
         image->pixel_type = TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE;
+        // The pixels count towards maxTotalBytes too: many images naming one small,
+        // well-compressed file would otherwise decode to any amount of memory. The
+        // header was checked against imageLimits before this image's allocation, so
+        // the total is exceeded by at most one image.
+        ctx.countBytes(std::int64_t(decoded->pixels().size()), source.jsonPath);
         ctx.images[std::size_t(index)] = std::move(decoded);
         return true;
     } catch (const ImportError& e) {

@@ -8,6 +8,8 @@
 
 #include <loaders/ImportError.h>
 
+#include "PngIccStrip.h"
+
 #include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 
@@ -125,6 +127,10 @@ Ref<Image2D> readImage(std::span<const std::uint8_t> bytes, const std::string& n
         throw ImportError(Kind::Malformed, name, jsonPath,
                           "cannot decode image: unrecognised image format");
     }
+    // PNG colour profiles are not used, and OIIO 2.4 mis-reads malformed ones (PngIccStrip.h).
+    const std::vector<std::uint8_t> stripped =
+        std::strcmp(ext, "png") == 0 ? image::withoutIccProfile(bytes) : std::vector<std::uint8_t>();
+    if (!stripped.empty()) bytes = stripped;
     OIIO::Filesystem::IOMemReader proxy(bytes.data(), bytes.size());
     return decode(std::string("memory.") + ext, &proxy, name, jsonPath, limits);
 }
