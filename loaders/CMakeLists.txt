@@ -34,6 +34,15 @@ add_library(tessera_loaders
   src/gltf/StoredPose.cpp
   src/gltf/Extras.cpp
   src/gltf/JsonDepth.cpp
+  src/gltf/export/GltfExporter.cpp
+  src/gltf/export/ExportState.cpp
+  src/gltf/export/BufferWriter.cpp
+  src/gltf/export/NodeWriter.cpp
+  src/gltf/export/MeshWriter.cpp
+  src/gltf/export/MaterialWriter.cpp
+  src/gltf/export/CameraLightWriter.cpp
+  src/gltf/export/M3gExtensionWriter.cpp
+  src/gltf/export/GltfFileWriter.cpp
 )
 add_library(tessera::loaders ALIAS tessera_loaders)
 # Compressed mesh data (KHR_draco_mesh_compression, EXT_meshopt_compression):

@@ -18,6 +18,8 @@ add_executable(loaders_tests
   GltfAnimationPointerTest.cpp
   GltfExtrasTest.cpp
   GltfHostileTest.cpp
+  GltfExportTest.cpp
+  GltfRoundTripTest.cpp
 )
 # meshoptimizer's encoder builds the EXT_meshopt_compression test files.
 find_package(meshoptimizer REQUIRED CONFIG)

@@ -70,6 +70,9 @@ struct ImportResult {
     /// The headlight (when defaultLight): a sibling of the active camera with an
     /// identity transform. To follow another camera, move it to that camera's parent.
     Light* headlight = nullptr;
+    /// The implicit global ambient light (GLTF-MAPPING.md §1), a child of the world;
+    /// null when none was added.
+    Light* ambient = nullptr;
 
     /// One glTF animation: an AnimationController driving the tracks of all its
     /// channels. Its keyframe times are in ticks of 1/ticksPerSecond s (1 µs, coarser

@@ -136,6 +136,7 @@ public:
             ambient->setIntensity(1.0f);
             ambient->setName("ambient");
             result.world->addChild(ambient);
+            result.ambient = ambient.get();
         }
 
         if (result.cameras.empty()) addDefaultCamera(result);

@@ -1,0 +1,114 @@
+// Meshes: the Meshes folded into one node → one glTF mesh, a primitive per
+// submesh (TRIANGLES). Positions and texture coordinates are written as floats
+// with the VertexBuffer's scale and bias applied (glTF has neither); normals and
+// colours as the floats the engine uses. Colours are written only where the
+// engine uses them (unlit, or lit with vertex colour tracking), divided by the
+// baseColorFactor the importer multiplies them with. A submesh without an
+// Appearance is not drawn in M3G, so it is not written.
+#include "ExportState.h"
+
+#include <glm/gtc/matrix_access.hpp>
+
+#include <cstdio>
+
+namespace tessera::loaders::gltf::exporter {
+
+namespace {
+
+std::string key(const char* kind, const void* p, float scale, const glm::vec3& bias) {
+    char buf[128];
+    std::snprintf(buf, sizeof buf, "%s:%p:%a:%a:%a:%a", kind, p, double(scale), double(bias.x), double(bias.y),
+                  double(bias.z));
+    return buf;
+}
+
+/// Scaled and biased values with `width` components (missing ones are 0 before
+/// the bias, as M3G pads).
+std::vector<float> scaled(const VertexArray& a, int width, float scale, const glm::vec3& bias) {
+    std::vector<float> out(std::size_t(a.getVertexCount()) * std::size_t(width));
+    for (int v = 0; v < a.getVertexCount(); ++v)
+        for (int c = 0; c < width; ++c) {
+            const float x = c < a.getComponentCount() ? a.getFloat(v, c) : 0.0f;
+            out[std::size_t(v) * std::size_t(width) + std::size_t(c)] = x * scale + bias[c];
+        }
+    return out;
+}
+
+int cached(State& s, const std::string& k, const std::function<int()>& make) {
+    if (auto it = s.accessorCache.find(k); it != s.accessorCache.end()) return it->second;
+    const int index = make();
+    s.accessorCache.emplace(k, index);
+    return index;
+}
+
+} // namespace
+
+int writeMesh(State& s, const std::vector<const Mesh*>& meshes) {
+    json primitives = json::array();
+    for (const Mesh* mesh : meshes) {
+        const VertexBuffer& vb = *mesh->getVertexBuffer();
+        const std::string who = describe(*mesh);
+        const bool flip = glm::determinant(mesh->getWorldTransform()) < 0.0f;
+        const VertexArray* positions = vb.getPositions().get();
+        if (!positions) s.fail(who + " has no positions");
+        if (positions->getComponentCount() == 4) s.fail(who + ": 4-component positions cannot be written");
+
+        for (int k = 0; k < mesh->getSubmeshCount(); ++k) {
+            const Appearance* app = mesh->getAppearance(k).get();
+            const IndexBuffer* ib = mesh->getIndexBuffer(k).get();
+            if (!app || ib->getIndexCount() == 0) continue; // not drawn (and glTF accessors need count >= 1)
+            glm::vec4 colorScale(1.0f);
+            bool writeColors = false;
+            json prim = json::object();
+            prim["material"] = writeMaterial(s, app, vb, flip, *mesh, colorScale, writeColors);
+            json attributes = json::object();
+            attributes["POSITION"] = cached(s, key("P", positions, vb.getPositionScale(), vb.getPositionBias()), [&] {
+                return writeFloatAccessor(s, scaled(*positions, 3, vb.getPositionScale(), vb.getPositionBias()), 3,
+                                          true, 34962);
+            });
+            if (const VertexArray* n = vb.getNormals().get())
+                attributes["NORMAL"] = cached(s, key("N", n, 1.0f, glm::vec3(0.0f)), [&] {
+                    return writeFloatAccessor(s, n->toFloats(), 3, false, 34962);
+                });
+            if (const VertexArray* c = vb.getColors().get(); c && writeColors) {
+                // COLOR_0 × baseColorFactor must give back the engine's colours; a
+                // 3-component array under a translucent factor needs alpha 1/a.
+                const int width = c->getComponentCount() == 4 || colorScale.a != 1.0f ? 4 : 3;
+                const std::string ck = key("C", c, colorScale.r, glm::vec3(colorScale.g, colorScale.b, colorScale.a));
+                attributes["COLOR_0"] = cached(s, ck, [&] {
+                    std::vector<float> values(std::size_t(c->getVertexCount()) * std::size_t(width));
+                    for (int v = 0; v < c->getVertexCount(); ++v)
+                        for (int ch = 0; ch < width; ++ch) {
+                            const float target = ch < c->getComponentCount() ? c->getFloat(v, ch) : 1.0f;
+                            const float f = colorScale[ch];
+                            values[std::size_t(v) * std::size_t(width) + std::size_t(ch)] =
+                                f == 1.0f ? target : preimage(target, target / f, [f](float x) { return x * f; });
+                        }
+                    return writeFloatAccessor(s, values, width, false, 34962);
+                });
+            }
+            for (int unit = 0; unit < VertexBuffer::MAX_TEXTURE_UNITS; ++unit) {
+                const VertexArray* t = vb.getTexCoords(unit).get();
+                if (!t) continue;
+                if (t->getComponentCount() > 2)
+                    s.fail(who + ": texture coordinate set " + std::to_string(unit) + " has " +
+                           std::to_string(t->getComponentCount()) + " components; glTF's have 2");
+                const float scale = vb.getTexCoordScale(unit);
+                const glm::vec3 bias = vb.getTexCoordBias(unit);
+                attributes["TEXCOORD_" + std::to_string(unit)] = cached(s, key("T", t, scale, bias), [&] {
+                    return writeFloatAccessor(s, scaled(*t, 2, scale, bias), 2, false, 34962);
+                });
+            }
+            prim["attributes"] = std::move(attributes);
+            prim["indices"] = cached(s, key("I", ib, 1.0f, glm::vec3(0.0f)),
+                                     [&] { return writeIndexAccessor(s, ib->indices()); });
+            primitives.push_back(std::move(prim));
+        }
+    }
+    if (primitives.empty()) return -1;
+    json m = {{"primitives", std::move(primitives)}};
+    if (!meshes.front()->getName().empty()) m["name"] = meshes.front()->getName();
+    return s.appendUnique("meshes", std::move(m));
+}
+
+} // namespace tessera::loaders::gltf::exporter
