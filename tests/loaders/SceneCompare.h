@@ -101,8 +101,12 @@ inline void compareMesh(const tessera::Mesh& a, const tessera::Mesh& b) {
           usedValues(vb.getPositions().get(), vb.getPositionScale(), vb.getPositionBias()));
     CHECK(usedValues(va.getNormals().get(), 1.0f, glm::vec3(0.0f)) ==
           usedValues(vb.getNormals().get(), 1.0f, glm::vec3(0.0f)));
-    CHECK(usedValues(va.getColors().get(), 1.0f, glm::vec3(0.0f)) ==
-          usedValues(vb.getColors().get(), 1.0f, glm::vec3(0.0f)));
+    // Colours within 1e-6: the importer multiplies COLOR_0 by baseColorFactor, and
+    // x·f (f < 1) does not reach every float, so the exporter's quotient may be 1 ulp off.
+    const auto ca = usedValues(va.getColors().get(), 1.0f, glm::vec3(0.0f));
+    const auto cb = usedValues(vb.getColors().get(), 1.0f, glm::vec3(0.0f));
+    REQUIRE(ca.size() == cb.size());
+    for (std::size_t i = 0; i < ca.size(); ++i) CHECK(ca[i] == Approx(cb[i]).epsilon(1e-6).margin(1e-7));
     CHECK(va.getDefaultColor() == vb.getDefaultColor());
     for (int u = 0; u < tessera::VertexBuffer::MAX_TEXTURE_UNITS; ++u) {
         INFO("texture coordinates " << u);
