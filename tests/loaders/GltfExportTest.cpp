@@ -451,6 +451,19 @@ TEST_CASE("GltfExport: content glTF cannot hold is refused, naming the object", 
     }
 }
 
+TEST_CASE("GltfExport: names that are not UTF-8 are written with U+FFFD", "[loaders][gltf][export]") {
+    World w;
+    auto g = std::make_shared<Group>();
+    g->setName("caf\xe9"); // Latin-1 é: not UTF-8
+    w.addChild(g);
+    for (const char* name : {"latin1.gltf", "latin1.glb"}) {
+        REQUIRE_NOTHROW(exportGltf(w, out(name)));
+        auto back = importGltf(out(name));
+        REQUIRE(back.world->getChildCount() >= 1);
+        CHECK(back.world->getChild(0)->getName() == "caf\xef\xbf\xbd");
+    }
+}
+
 TEST_CASE("GltfExport: the Khronos validator finds no errors", "[loaders][gltf][export][validator]") {
     fs::path script;
     if (const char* env = std::getenv("TESSERA_GLTF_VALIDATOR")) script = env;

@@ -61,7 +61,7 @@ int State::append(const char* key, json value) {
 }
 
 int State::appendUnique(const char* key, json value) {
-    const std::string k = std::string(key) + ":" + value.dump();
+    const std::string k = std::string(key) + ":" + value.dump(-1, ' ', false, json::error_handler_t::replace);
     if (auto it = jsonCache.find(k); it != jsonCache.end()) return it->second;
     const int index = append(key, std::move(value));
     jsonCache.emplace(k, index);

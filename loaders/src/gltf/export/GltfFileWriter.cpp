@@ -105,11 +105,12 @@ void writeFiles(State& s) {
     }
 
     if (!glb) {
-        const std::string text = s.doc.dump(1) + "\n";
+        const std::string text = s.doc.dump(1, ' ', false, json::error_handler_t::replace) + "\n";
         writeBytes(s.file, text.data(), text.size());
         return;
     }
-    std::string text = s.doc.dump();
+    // Names are bytes in the engine; JSON needs UTF-8: invalid sequences become U+FFFD.
+    std::string text = s.doc.dump(-1, ' ', false, json::error_handler_t::replace);
     while (text.size() % 4 != 0) text += ' ';
     std::vector<std::uint8_t> out;
     const std::size_t total = 12 + 8 + text.size() + (s.bin.empty() ? 0 : 8 + s.bin.size());
