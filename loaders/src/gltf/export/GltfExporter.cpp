@@ -6,6 +6,7 @@
 #include <engine/AnimationTrack.h>
 
 #include <functional>
+#include <new>
 
 namespace tessera::loaders {
 
@@ -23,7 +24,9 @@ ExportOptions exportOptionsFor(const ImportResult& imported) {
     return o;
 }
 
-void exportGltf(const World& world, const std::filesystem::path& file, const ExportOptions& options) {
+namespace {
+
+void exportOrThrow(const World& world, const std::filesystem::path& file, const ExportOptions& options) {
     using namespace gltf::exporter;
     State s(file, options);
 
@@ -46,6 +49,21 @@ void exportGltf(const World& world, const std::filesystem::path& file, const Exp
         for (const auto& e : s.extensionsUsed) s.doc["extensionsUsed"].push_back(e);
     }
     writeFiles(s);
+}
+
+} // namespace
+
+void exportGltf(const World& world, const std::filesystem::path& file, const ExportOptions& options) {
+    try {
+        exportOrThrow(world, file, options);
+    } catch (const tessera::Error&) {
+        throw;
+    } catch (const std::bad_alloc&) {
+        throw;
+    } catch (const std::exception& e) {
+        // A filesystem or JSON library failure: still one of our errors, naming the file.
+        throw tessera::Error(ErrorCode::Io, "exportGltf(): " + file.string() + ": " + e.what());
+    }
 }
 
 } // namespace tessera::loaders
