@@ -1,5 +1,5 @@
 // Meshes: the Meshes folded into one node → one glTF mesh, a primitive per
-// submesh (TRIANGLES). Positions and texture coordinates are written as floats
+// submesh (TRIANGLES, or the LINES / POINTS the IndexBuffer says). Positions and texture coordinates are written as floats
 // with the VertexBuffer's scale and bias applied (glTF has neither); normals and
 // colours as the floats the engine uses. Colours are written only where the
 // engine uses them (unlit, or lit with vertex colour tracking), divided by the
@@ -102,6 +102,9 @@ int writeMesh(State& s, const std::vector<const Mesh*>& meshes) {
             prim["attributes"] = std::move(attributes);
             prim["indices"] = cached(s, key("I", ib, 1.0f, glm::vec3(0.0f)),
                                      [&] { return writeIndexAccessor(s, ib->indices()); });
+            // glTF modes: POINTS 0, LINES 1, TRIANGLES 4 (the default, left out).
+            if (ib->getPrimitiveType() == IndexBuffer::LINES) prim["mode"] = 1;
+            else if (ib->getPrimitiveType() == IndexBuffer::POINTS) prim["mode"] = 0;
             primitives.push_back(std::move(prim));
         }
     }
