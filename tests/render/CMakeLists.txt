@@ -2,7 +2,7 @@
 # compared with goldens in tests/golden/ (256×256).
 add_executable(render_tests SceneRenderTest.cpp BackgroundTest.cpp LightScopeTest.cpp FrameCompilerTest.cpp
   Graphics3DModesTest.cpp DeformedAndSpriteTest.cpp EngineTexturingTest.cpp PointsLinesTest.cpp
-  ProjectorTest.cpp BumpLightTest.cpp RenderedCubeTest.cpp
+  ProjectorTest.cpp BumpLightTest.cpp RenderedCubeTest.cpp AlphaFuncMaskTest.cpp
   SceneBuilders.h)
 target_link_libraries(render_tests PRIVATE tessera::loaders tessera_test_support tessera_test_main)
 target_compile_definitions(render_tests PRIVATE

@@ -1,8 +1,9 @@
 // CompositingMode: per-fragment operations of M3G 1.1 (blending preset, alpha
 // threshold, depth test and write, colour and alpha write, depth offset), plus
 // M3G 2.0's depth function, Blender and Stencil, and two Tessera additions the
-// glTF mapping needs (GLTF-MAPPING.md §2 compositingMode): a logic op and a
-// scissor rectangle. Presets and Blenders map onto GLES state in
+// glTF mapping needs (GLTF-MAPPING.md §2 compositingMode): a logic op, a
+// scissor rectangle, an alpha test with any compare function and per-channel
+// colour write masks (GLES 1.1's glAlphaFunc and glColorMask). Presets and Blenders map onto GLES state in
 // src/render/AppearanceCompiler.cpp.
 #pragma once
 
@@ -20,23 +21,41 @@ public:
         // M3G 2.0's presets (factors in AppearanceCompiler.cpp and docs/fragment-ops.md)
         ADD = 69, ALPHA_PREMULTIPLIED = 70, ALPHA_DARKEN = 71, MODULATE_INV = 72
     };
-    enum DepthFunc { NEVER = 512, LESS, EQUAL, LEQUAL, GREATER, NOTEQUAL, GEQUAL, ALWAYS };
+    /// The compare functions of the depth test and the alpha test, in GL's order.
+    enum CompareFunc { NEVER = 512, LESS, EQUAL, LEQUAL, GREATER, NOTEQUAL, GEQUAL, ALWAYS };
+    using DepthFunc = CompareFunc; ///< M3G 2.0's name, as setDepthFunc() takes it
 
     void setBlending(Blending b) { blending_ = b; touch(); }
     Blending getBlending() const noexcept { return blending_; }
-    /// Fragments with alpha < threshold are discarded (GEQUAL test). Expects [0, 1].
+    /// M3G's alpha test: fragments with alpha < t are discarded, i.e. setAlphaTest(GEQUAL, t),
+    /// except that t = 0 (the default) is ALWAYS, no test. Expects t in [0, 1]
+    /// (IllegalArgument otherwise).
     void setAlphaThreshold(float t);
-    float getAlphaThreshold() const noexcept { return alphaThreshold_; }
+    /// The alpha test's reference value (M3G's threshold for a GEQUAL test).
+    float getAlphaThreshold() const noexcept { return alphaRef_; }
+    /// Tessera (glAlphaFunc): a fragment passes when alpha `func` ref, both alpha and ref
+    /// quantised to 8 bits as the rasterizer stores them. ALWAYS is no test. Expects func
+    /// NEVER … ALWAYS and ref in [0, 1] (IllegalArgument otherwise).
+    void setAlphaTest(CompareFunc func, float ref);
+    CompareFunc getAlphaFunc() const noexcept { return alphaFunc_; }
     void setDepthTestEnable(bool on) { depthTest_ = on; touch(); }
     bool isDepthTestEnabled() const noexcept { return depthTest_; }
     void setDepthWriteEnable(bool on) { depthWrite_ = on; touch(); }
     bool isDepthWriteEnabled() const noexcept { return depthWrite_; }
     void setDepthFunc(DepthFunc f) { depthFunc_ = f; touch(); }
     DepthFunc getDepthFunc() const noexcept { return depthFunc_; }
-    void setColorWriteEnable(bool on) { colorWrite_ = on; touch(); }
-    bool isColorWriteEnabled() const noexcept { return colorWrite_; }
-    void setAlphaWriteEnable(bool on) { alphaWrite_ = on; touch(); }
-    bool isAlphaWriteEnabled() const noexcept { return alphaWrite_; }
+    /// M3G: writes (or keeps) red, green and blue together; alpha is left as it is.
+    void setColorWriteEnable(bool on) { colorMask_[0] = colorMask_[1] = colorMask_[2] = on; touch(); }
+    /// True when red, green and blue are all written.
+    bool isColorWriteEnabled() const noexcept { return colorMask_[0] && colorMask_[1] && colorMask_[2]; }
+    /// M3G: writes (or keeps) alpha; the colour channels are left as they are.
+    void setAlphaWriteEnable(bool on) { colorMask_[3] = on; touch(); }
+    bool isAlphaWriteEnabled() const noexcept { return colorMask_[3]; }
+    /// Tessera (glColorMask): which of red, green, blue and alpha are written; a masked
+    /// channel keeps the target's value. Default all true.
+    void setColorWriteMask(bool r, bool g, bool b, bool a) { colorMask_ = {r, g, b, a}; touch(); }
+    /// R, G, B, A.
+    const std::array<bool, 4>& getColorWriteMask() const noexcept { return colorMask_; }
     void setDepthOffset(float factor, float units) { offsetFactor_ = factor; offsetUnits_ = units; touch(); }
     float getDepthOffsetFactor() const noexcept { return offsetFactor_; }
     float getDepthOffsetUnits() const noexcept { return offsetUnits_; }
@@ -73,8 +92,10 @@ public:
 private:
     Blending blending_ = REPLACE;
     DepthFunc depthFunc_ = LEQUAL;
-    float alphaThreshold_ = 0.0f;
-    bool depthTest_ = true, depthWrite_ = true, colorWrite_ = true, alphaWrite_ = true;
+    CompareFunc alphaFunc_ = ALWAYS;
+    float alphaRef_ = 0.0f;
+    bool depthTest_ = true, depthWrite_ = true;
+    std::array<bool, 4> colorMask_{true, true, true, true};
     float offsetFactor_ = 0.0f, offsetUnits_ = 0.0f;
     Ref<Blender> blender_;
     Ref<Stencil> stencil_;

@@ -241,20 +241,20 @@ CompiledAppearance compileAppearance(const Appearance& app, const std::vector<co
         s.scissorTest = true;
         u.scissor = cm.getScissor();
     }
-    // M3G's alpha threshold passes alpha ≥ threshold (GEQUAL); 0 passes everything.
-    if (cm.getAlphaThreshold() > 0.0f) {
-        s.alphaFunc = rast::CompareFunc::GEqual;
+    static_assert(CompositingMode::ALWAYS - CompositingMode::NEVER == int(rast::CompareFunc::Always),
+                  "CompositingMode::CompareFunc must list the functions in rast::CompareFunc order");
+    // The alpha test (M3G's threshold is GEQUAL, or ALWAYS for 0: CompositingMode
+    // keeps that). ALWAYS stays rast's Always, so the fragment key has no test.
+    if (cm.getAlphaFunc() != CompositingMode::ALWAYS) {
+        s.alphaFunc = static_cast<rast::CompareFunc>(cm.getAlphaFunc() - CompositingMode::NEVER);
         u.alphaRef = cm.getAlphaThreshold();
     }
     s.depthTest = cm.isDepthTestEnabled();
-    static_assert(CompositingMode::ALWAYS - CompositingMode::NEVER == int(rast::CompareFunc::Always),
-                  "CompositingMode::DepthFunc must list the functions in rast::CompareFunc order");
     s.depthFunc = static_cast<rast::CompareFunc>(cm.getDepthFunc() - CompositingMode::NEVER);
     s.depthWrite = cm.isDepthWriteEnabled();
     s.depthOffsetFactor = cm.getDepthOffsetFactor();
     s.depthOffsetUnits = cm.getDepthOffsetUnits();
-    const bool rgb = cm.isColorWriteEnabled(), a = cm.isAlphaWriteEnabled();
-    s.colorWriteMask = {rgb, rgb, rgb, a};
+    s.colorWriteMask = cm.getColorWriteMask();
     return out;
 }
 

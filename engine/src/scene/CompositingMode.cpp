@@ -1,4 +1,5 @@
-// CompositingMode: range checks (the preset → GLES mapping is the frame compiler's).
+// CompositingMode: range checks and the alpha threshold's M3G meaning (the preset →
+// GLES mapping is the frame compiler's).
 #include <engine/CompositingMode.h>
 
 #include "detail/Check.h"
@@ -8,7 +9,19 @@ namespace tessera {
 
 void CompositingMode::setAlphaThreshold(float t) {
     detail::checkRange(t, 0.0f, 1.0f, "CompositingMode::setAlphaThreshold()", "threshold");
-    alphaThreshold_ = t;
+    // M3G: threshold 0 passes everything, so it is no test at all (and keeps the
+    // fragment program free of one).
+    alphaFunc_ = t > 0.0f ? GEQUAL : ALWAYS;
+    alphaRef_ = t;
+    touch();
+}
+
+void CompositingMode::setAlphaTest(CompareFunc func, float ref) {
+    detail::checkArgument(func >= NEVER && func <= ALWAYS, "CompositingMode::setAlphaTest()",
+                          detail::concat("compare function ", int(func), " is not one of NEVER … ALWAYS"));
+    detail::checkRange(ref, 0.0f, 1.0f, "CompositingMode::setAlphaTest()", "ref");
+    alphaFunc_ = func;
+    alphaRef_ = ref;
     touch();
 }
 
