@@ -7,6 +7,8 @@
 #include <engine/Background.h>
 #include <engine/TextureCube.h>
 
+#include <utility>
+
 using namespace m3g_test;
 using namespace tessera;
 using loaders_test::collect;
@@ -168,6 +170,27 @@ TEST_CASE("GltfM3g: compositingMode fields", "[loaders][gltf][m3g]") {
         CHECK(c.isScissorEnabled());
         CHECK(c.getScissor() == std::array<int, 4>{1, 2, 3, 4});
         CHECK(c.getAlphaThreshold() == 0.25f);
+        CHECK(c.getAlphaFunc() == CompositingMode::GEQUAL);
+        CHECK(c.getColorWriteMask() == std::array<bool, 4>{false, false, false, true});
+    }
+    SECTION("every alpha-test function, and a per-channel write mask") {
+        const std::pair<const char*, CompositingMode::CompareFunc> funcs[] = {
+            {"NEVER", CompositingMode::NEVER},     {"LESS", CompositingMode::LESS},
+            {"EQUAL", CompositingMode::EQUAL},     {"LEQUAL", CompositingMode::LEQUAL},
+            {"GREATER", CompositingMode::GREATER}, {"NOTEQUAL", CompositingMode::NOTEQUAL},
+            {"GEQUAL", CompositingMode::GEQUAL},   {"ALWAYS", CompositingMode::ALWAYS}};
+        for (const auto& [name, func] : funcs) {
+            INFO(name);
+            cm = {{"alphaTest", {{"func", name}, {"ref", 0.625}}}, {"colorWriteMask", {true, false, true, true}}};
+            auto r = load(doc, std::string("alpha_func_") + name);
+            const auto& c = *quadAppearance(r)->getCompositingMode();
+            CHECK(c.getAlphaFunc() == func);
+            CHECK(c.getAlphaThreshold() == 0.625f);
+            CHECK(c.getColorWriteMask() == std::array<bool, 4>{true, false, true, true});
+        }
+        cm = {{"alphaTest", {{"func", "GEQUAL"}, {"ref", 0}}}}; // M3G's threshold 0: no test
+        auto r = load(doc, "alpha_gequal_0");
+        CHECK(quadAppearance(r)->getCompositingMode()->getAlphaFunc() == CompositingMode::ALWAYS);
     }
 }
 
@@ -181,6 +204,25 @@ TEST_CASE("GltfM3g: rendered alpha test, scissor and logic op", "[loaders][gltf]
         CHECK(pixel(render(*load(doc, "alpha_fail").world), 3, 3) == red);
         cm = {{"alphaTest", {{"func", "GEQUAL"}, {"ref", 0.375}}}};
         CHECK(pixel(render(*load(doc, "alpha_pass").world), 3, 3) == yellow);
+    }
+    SECTION("alpha 0.4 (102 of 255) passes LESS 0.5, fails LESS 0.4 and passes NOTEQUAL 0.5") {
+        cm = {{"alphaTest", {{"func", "LESS"}, {"ref", 0.5}}}};
+        CHECK(pixel(render(*load(doc, "alpha_less_pass").world), 3, 3) == yellow);
+        cm = {{"alphaTest", {{"func", "LESS"}, {"ref", 0.4}}}}; // 102 < 102 is false
+        CHECK(pixel(render(*load(doc, "alpha_less_fail").world), 3, 3) == red);
+        cm = {{"alphaTest", {{"func", "NOTEQUAL"}, {"ref", 0.5}}}};
+        CHECK(pixel(render(*load(doc, "alpha_notequal").world), 3, 3) == yellow);
+    }
+    SECTION("colour write mask [true, false, true, true] keeps the background's green only") {
+        ext(doc["scenes"][0])["background"] = {{"color", {0, 0, 1, 1}}};
+        cm = {{"colorWriteMask", {true, false, true, true}}};
+        // quad (255, 255, 0, 102) over (0, 0, 255, 255), every channel different:
+        // R, B, A from the quad, G from the background
+        const std::array<int, 4> expected{255, 0, 0, 102};
+        CHECK(pixel(render(*load(doc, "mask_tftt").world), 3, 3) == expected);
+        cm = {{"colorWriteMask", {false, true, false, true}}};
+        const std::array<int, 4> expected2{0, 255, 255, 102}; // G, A from the quad
+        CHECK(pixel(render(*load(doc, "mask_ftft").world), 3, 3) == expected2);
     }
     SECTION("scissor [0, 0, 8, 3]: the top three rows only (origin top-left)") {
         cm = {{"scissor", {0, 0, 8, 3}}};

@@ -467,16 +467,10 @@ private:
             const std::string ap = p + "/alphaTest";
             object(*v, ap, {"func", "ref"});
             const json* f = member(*v, "func");
-            const CM::DepthFunc func = f ? name<CM::DepthFunc>(*f, ap + "/func", DEPTH_FUNCS) : CM::GEQUAL;
+            const CM::CompareFunc func = f ? name<CM::CompareFunc>(*f, ap + "/func", DEPTH_FUNCS) : CM::GEQUAL;
             const json* r = member(*v, "ref");
             const float ref = r ? real(*r, ap + "/ref", 0.0, 1.0) : 0.0f;
-            // M3G's alpha test is a GEQUAL threshold; ALWAYS is threshold 0 (and so
-            // is GEQUAL 0). Other functions have no engine counterpart yet.
-            if (func == CM::ALWAYS) out.alphaThreshold = 0.0f;
-            else if (func == CM::GEQUAL) out.alphaThreshold = ref;
-            else
-                ctx.fail(Kind::Unsupported, ap + "/func",
-                         "alpha test '" + f->get<std::string>() + "' is not supported (only GEQUAL and ALWAYS)");
+            out.alphaTest = std::pair{func, ref};
         }
         if (const json* v = member(e, "depthTest")) out.depthTest = boolean(*v, p + "/depthTest");
         if (const json* v = member(e, "depthFunc")) out.depthFunc = name<CM::DepthFunc>(*v, p + "/depthFunc", DEPTH_FUNCS);
@@ -485,14 +479,9 @@ private:
         if (const json* v = member(e, "colorWriteMask")) {
             const std::string cp = p + "/colorWriteMask";
             if (!v->is_array() || v->size() != 4) fail(cp, "must be an array of 4 booleans");
-            bool m[4];
+            std::array<bool, 4> m{};
             for (std::size_t i = 0; i < 4; ++i) m[i] = boolean((*v)[i], pointer(cp, i));
-            // The engine writes red, green and blue together (M3G's colour write).
-            if (m[0] != m[1] || m[0] != m[2])
-                ctx.fail(Kind::Unsupported, cp, "red, green and blue must be written together (the engine has one "
-                                                "colour write enable and one alpha write enable)");
-            out.colorWrite = m[0];
-            out.alphaWrite = m[3];
+            out.colorWriteMask = m;
         }
         if (const json* v = member(e, "stencil")) {
             const std::string sp = p + "/stencil";

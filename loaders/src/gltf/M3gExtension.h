@@ -28,6 +28,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace tessera::loaders::gltf::m3g {
@@ -64,13 +65,13 @@ struct Compositing {
     std::optional<CompositingMode::Blending> blending;
     std::optional<BlenderSpec> blender;
     std::optional<CompositingMode::LogicOp> logicOp;
-    /// alphaTest as M3G's threshold: GEQUAL ref → ref, ALWAYS → 0 (the engine has
-    /// only the GEQUAL test; other functions are refused as Unsupported).
-    std::optional<float> alphaThreshold;
+    /// alphaTest: func (default GEQUAL) and ref (default 0); GEQUAL becomes M3G's
+    /// threshold, any other function CompositingMode::setAlphaTest().
+    std::optional<std::pair<CompositingMode::CompareFunc, float>> alphaTest;
     std::optional<bool> depthTest, depthWrite;
     std::optional<CompositingMode::DepthFunc> depthFunc;
     std::optional<glm::vec2> depthOffset; ///< factor, units
-    std::optional<bool> colorWrite, alphaWrite; ///< colorWriteMask: r = g = b, a
+    std::optional<std::array<bool, 4>> colorWriteMask; ///< R, G, B, A
     std::optional<StencilFace> stencilFront, stencilBack;
     bool stencil = false; ///< a `stencil` object is present (possibly empty)
     std::optional<std::array<int, 4>> scissor;

@@ -94,13 +94,21 @@ void applyCompositing(const Compositing& c, CompositingMode& mode) {
         mode.setBlender(blender);
     }
     if (c.logicOp) mode.setLogicOp(*c.logicOp);
-    if (c.alphaThreshold) mode.setAlphaThreshold(*c.alphaThreshold);
+    if (c.alphaTest) {
+        // GEQUAL is M3G's threshold (which makes ref 0 no test at all); the rest are
+        // Tessera's glAlphaFunc.
+        const auto [func, ref] = *c.alphaTest;
+        if (func == CompositingMode::GEQUAL) mode.setAlphaThreshold(ref);
+        else mode.setAlphaTest(func, ref);
+    }
     if (c.depthTest) mode.setDepthTestEnable(*c.depthTest);
     if (c.depthFunc) mode.setDepthFunc(*c.depthFunc);
     if (c.depthWrite) mode.setDepthWriteEnable(*c.depthWrite);
     if (c.depthOffset) mode.setDepthOffset(c.depthOffset->x, c.depthOffset->y);
-    if (c.colorWrite) mode.setColorWriteEnable(*c.colorWrite);
-    if (c.alphaWrite) mode.setAlphaWriteEnable(*c.alphaWrite);
+    if (c.colorWriteMask) {
+        const auto& m = *c.colorWriteMask;
+        mode.setColorWriteMask(m[0], m[1], m[2], m[3]);
+    }
     if (c.stencil) {
         auto stencil = std::make_shared<Stencil>();
         applyStencilFace(c.stencilFront.value_or(StencilFace{}), Stencil::FRONT, *stencil);
