@@ -329,6 +329,47 @@ TEST_CASE("GltfExport: the material's TESSERA_m3g block holds the whole appearan
     CHECK(doc.count("extensionsRequired") == 0);
 }
 
+TEST_CASE("GltfExport: every alpha function and per-channel colour mask is written and read back",
+          "[loaders][gltf][export]") {
+    const CompositingMode::CompareFunc funcs[] = {CompositingMode::NEVER,   CompositingMode::LESS,
+                                                  CompositingMode::EQUAL,   CompositingMode::LEQUAL,
+                                                  CompositingMode::GREATER, CompositingMode::NOTEQUAL,
+                                                  CompositingMode::GEQUAL};
+    const char* names[] = {"NEVER", "LESS", "EQUAL", "LEQUAL", "GREATER", "NOTEQUAL", "GEQUAL"};
+    for (int i = 0; i < 7; ++i) {
+        INFO(names[i]);
+        auto cm = std::make_shared<CompositingMode>();
+        cm->setAlphaTest(funcs[i], 0.375f);
+        cm->setColorWriteMask(i % 2 == 0, true, i % 3 == 0, i < 4);
+        auto app = std::make_shared<Appearance>();
+        app->setCompositingMode(cm);
+        auto world = std::make_shared<World>();
+        world->addChild(triangleMesh(app));
+        const fs::path file = out(std::string("alpha-") + names[i] + ".gltf");
+        exportGltf(*world, file);
+        const json doc = jsonOf(file);
+        const json& c = doc["materials"][0]["extensions"]["TESSERA_m3g"]["compositingMode"];
+        CHECK(c["alphaTest"]["func"] == names[i]);
+        CHECK(c["alphaTest"]["ref"] == 0.375);
+        CHECK(c["colorWriteMask"] == json::array({i % 2 == 0, true, i % 3 == 0, i < 4}));
+        // glTF's MASK is GEQUAL: only that function may become alphaMode MASK.
+        CHECK((doc["materials"][0].value("alphaMode", std::string("OPAQUE")) == "MASK") == (i == 6));
+
+        auto back = tessera::loaders::importGltf(file);
+        const Mesh* mesh = nullptr;
+        for (Node* n = back.world.get(); n && !mesh;) {
+            mesh = dynamic_cast<const Mesh*>(n);
+            auto* g = dynamic_cast<Group*>(n);
+            n = g && g->getChildCount() > 0 ? g->getChild(0) : nullptr;
+        }
+        REQUIRE(mesh);
+        const CompositingMode& read = *mesh->getAppearance(0)->getCompositingMode();
+        CHECK(read.getAlphaFunc() == funcs[i]);
+        CHECK(read.getAlphaThreshold() == 0.375f);
+        CHECK(read.getColorWriteMask() == cm->getColorWriteMask());
+    }
+}
+
 TEST_CASE("GltfExport: cameras, lights, node and scene extensions", "[loaders][gltf][export]") {
     RichScene s;
     const fs::path file = out("rich.gltf");

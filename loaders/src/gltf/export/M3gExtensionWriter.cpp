@@ -141,13 +141,13 @@ json compositing(State& s, const CompositingMode& c, const std::string& who) {
                           {"constant", vec(s, &k[0], 4, who)}};
     }
     if (c.getLogicOp() != CompositingMode::LOGIC_NONE) out["logicOp"] = logicOpName(c.getLogicOp());
-    out["alphaTest"] = {{"func", "GEQUAL"}, {"ref", number(c.getAlphaThreshold(), who)}};
+    out["alphaTest"] = {{"func", compareName(c.getAlphaFunc())}, {"ref", number(c.getAlphaThreshold(), who)}};
     out["depthTest"] = c.isDepthTestEnabled();
     out["depthFunc"] = compareName(c.getDepthFunc());
     out["depthWrite"] = c.isDepthWriteEnabled();
     out["depthOffset"] = {number(c.getDepthOffsetFactor(), who), number(c.getDepthOffsetUnits(), who)};
-    const bool cw = c.isColorWriteEnabled();
-    out["colorWriteMask"] = {cw, cw, cw, c.isAlphaWriteEnabled()};
+    const auto& mask = c.getColorWriteMask();
+    out["colorWriteMask"] = {mask[0], mask[1], mask[2], mask[3]};
     if (const Stencil* st = c.getStencil().get())
         out["stencil"] = {{"front", stencilFace(st->getFace(Stencil::FRONT))},
                           {"back", stencilFace(st->getFace(Stencil::BACK))}};

@@ -184,11 +184,11 @@ int writeMaterial(State& s, const Appearance* app, const VertexBuffer& vb, bool 
     } else {
         base = mat->getColor(Material::DIFFUSE);
         writeColors = hasColors && mat->isVertexColorTrackingEnabled();
-        if (writeColors) {
-            // COLOR_0 is divided by the factor; impossible where a channel is 0.
-            if (base.r == 0.0f || base.g == 0.0f || base.b == 0.0f || base.a == 0.0f) base = glm::vec4(1.0f);
-            colorScale = base;
-        }
+        // Tracked vertex colours replace the diffuse (and ambient) colour, so the
+        // factor COLOR_0 is multiplied with is written as 1: COLOR_0 keeps the
+        // engine's colours, within glTF's [0, 1] (a colour divided by a darker
+        // diffuse would leave it), and the diffuse itself is in TESSERA_m3g's lighting.
+        if (writeColors) base = glm::vec4(1.0f);
         const Pbr p = solvePbr(*mat);
         pbr["metallicFactor"] = number(p.metallic, who + " metallic");
         pbr["roughnessFactor"] = number(p.roughness, who + " roughness");
@@ -226,7 +226,8 @@ int writeMaterial(State& s, const Appearance* app, const VertexBuffer& vb, bool 
     if (!cm.getBlender() && cm.getLogicOp() == CompositingMode::LOGIC_NONE &&
         (b == CompositingMode::ALPHA || b == CompositingMode::ALPHA_PREMULTIPLIED)) {
         m["alphaMode"] = "BLEND";
-    } else if (cm.getAlphaThreshold() > 0.0f) {
+    } else if (cm.getAlphaFunc() == CompositingMode::GEQUAL && cm.getAlphaThreshold() > 0.0f) {
+        // glTF's MASK is GEQUAL; other alpha functions exist only in the extension.
         m["alphaMode"] = "MASK";
         m["alphaCutoff"] = number(cm.getAlphaThreshold(), who + " alpha threshold");
     }

@@ -3,7 +3,8 @@
 // with the VertexBuffer's scale and bias applied (glTF has neither); normals and
 // colours as the floats the engine uses. Colours are written only where the
 // engine uses them (unlit, or lit with vertex colour tracking), divided by the
-// baseColorFactor the importer multiplies them with. A submesh without an
+// baseColorFactor the importer multiplies them with (the material writer makes
+// that factor 1 wherever colours are written). A submesh without an
 // Appearance is not drawn in M3G, so it is not written.
 #include "ExportState.h"
 
