@@ -149,8 +149,10 @@ TEST_CASE("GltfDraco: accessors that disagree with the decoded mesh are refused"
         CHECK(e.jsonPath() == "/accessors/0/count");
     }
     SECTION("type") {
+        // A VEC4 NORMAL is refused by the schema check before draco decodes: the
+        // attribute's own rule (NORMAL is VEC3) names the attribute.
         const auto e = errorOf(editedBox("type", [](nlohmann::json& j) { j["accessors"][1]["type"] = "VEC4"; }));
-        CHECK(e.jsonPath() == "/accessors/1/type");
+        CHECK(e.jsonPath() == "/meshes/0/primitives/0/attributes/NORMAL");
     }
     SECTION("componentType: floats decoded, integers declared") {
         const auto e = errorOf(editedBox("ctype", [](nlohmann::json& j) { j["accessors"][2]["componentType"] = 5123; }));

@@ -124,9 +124,16 @@ fs::path build(const std::string& name, const std::function<void(json&, std::vec
         fallback += (e.count * e.stride + 3) / 4 * 4;
         j["bufferViews"].push_back(v);
     }
+    // POSITION's min/max must be the data's own (the importer checks them, as the validator does).
+    glm::vec3 lo(std::numeric_limits<float>::infinity()), hi(-std::numeric_limits<float>::infinity());
+    for (std::size_t i = 0; i + 2 < s.positions.size(); i += 3) {
+        const glm::vec3 p(s.positions[i], s.positions[i + 1], s.positions[i + 2]);
+        lo = glm::min(lo, p);
+        hi = glm::max(hi, p);
+    }
     j["accessors"] = {
         {{"bufferView", 0}, {"componentType", 5126}, {"count", s.vertices}, {"type", "VEC3"},
-         {"min", {-1.0, -1.0, 0.0}}, {"max", {1.25, 1.0, 1.0}}},
+         {"min", {lo.x, lo.y, lo.z}}, {"max", {hi.x, hi.y, hi.z}}},
         {{"bufferView", 1}, {"componentType", 5120}, {"normalized", true}, {"count", s.vertices}, {"type", "VEC3"}},
         {{"bufferView", 2}, {"componentType", 5126}, {"count", s.vertices}, {"type", "VEC2"}},
         {{"bufferView", 3}, {"componentType", 5123}, {"count", s.triangles.size()}, {"type", "SCALAR"}},
