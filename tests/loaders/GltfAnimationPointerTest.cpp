@@ -311,9 +311,13 @@ TEST_CASE("GltfAnimationPointer: bad pointers are refused with their JSON path",
     }
     {
         GltfTestFile f = pointerFile();
+        // Without the extension object, "pointer" is a path glTF does not define:
+        // a warning (the validator's VALUE_NOT_IN_LIST), and the channel is ignored.
         f.doc["animations"][0]["channels"][0]["target"].erase("extensions");
-        requireImportError(f, "ptr_noext.gltf", c0 + "/extensions/KHR_animation_pointer",
-                           "required for target path \"pointer\" (KHR_animation_pointer)");
+        const auto scene = tessera::loaders::importGltf(f.write("ptr_noext.gltf"));
+        bool warned = false;
+        for (const auto& d : scene.diagnostics.warnings) warned = warned || d.jsonPath == c0 + "/path";
+        CHECK(warned);
     }
 }
 
@@ -348,18 +352,22 @@ TEST_CASE("GltfAnimationPointer: the validator's KHR_animation_pointer files are
         return;
     }
     // Refused for the pointer: what the validator reports as errors that leave
-    // nothing to animate. The others get past it, to their accessors without a
-    // bufferView: all zeros, so times that do not increase, refused too.
-    const std::string input = "/animations/0/samplers/0/input";
+    // nothing to animate.
     const std::map<std::string, std::string> refused = {
         {"invalid_channel_target_node.gltf", "/animations/0/channels/0/target/node"},
         {"invalid_pointer_syntax.gltf", "/animations/0/channels/0/target/extensions/KHR_animation_pointer/pointer"},
         {"missing_pointer.gltf", "/animations/0/channels/0/target/extensions/KHR_animation_pointer/pointer"},
-        {"missing_extension_declaration.gltf", "/animations/0/channels/0/target/extensions/KHR_animation_pointer"},
         {"unexpected_extension.gltf", "/animations/0/channels/0/target/extensions/KHR_animation_pointer"},
+    };
+    // Imported with a warning at this path: the others have sampler inputs without a
+    // bufferView (all zeros: no keys, so the channel is ignored), or a "pointer"
+    // path without the extension (a path glTF does not define: the validator warns).
+    const std::string input = "/animations/0/samplers/0/input";
+    const std::map<std::string, std::string> warned = {
         {"valid.gltf", input},
         {"custom_property.gltf", input},
         {"invalid_channel_target_path.gltf", input},
+        {"missing_extension_declaration.gltf", "/animations/0/channels/0/target/path"},
     };
     int files = 0;
     for (const auto& entry : std::filesystem::directory_iterator(dir)) {
@@ -367,6 +375,13 @@ TEST_CASE("GltfAnimationPointer: the validator's KHR_animation_pointer files are
         const std::string name = entry.path().filename().string();
         INFO(name);
         ++files;
+        if (const auto w = warned.find(name); w != warned.end()) {
+            const auto r = tessera::loaders::importGltf(entry.path()); // any exception fails the test
+            bool found = false;
+            for (const auto& d : r.diagnostics.warnings) found = found || d.jsonPath == w->second;
+            CHECK(found);
+            continue;
+        }
         const auto it = refused.find(name);
         REQUIRE(it != refused.end());
         try {

@@ -121,7 +121,16 @@ public:
         out.name = anim.name;
         // The latest time decides the tick: 1 µs unless that overflows an int.
         double last = 0.0;
+        std::set<int> noData; // samplers whose input has no bufferView: all zeros, no keys
         for (std::size_t s = 0; s < anim.samplers.size(); ++s) {
+            const auto& input = ctx.model.accessors[std::size_t(anim.samplers[s].input)];
+            if (input.bufferView < 0 && input.sparse.count <= 0) {
+                ctx.warn(pointer(base, "samplers", s, "input"),
+                         "accessor " + std::to_string(anim.samplers[s].input) +
+                             " has no data (all its times are 0); the channels using this sampler are ignored");
+                noData.insert(int(s));
+                continue;
+            }
             const auto& t = times(int(s), anim.samplers[s].input);
             if (!t.empty()) last = std::max(last, double(t.back()));
         }
@@ -148,6 +157,7 @@ public:
                 continue;
             }
             if (ch.target_node < 0) continue; // glTF: a channel without a node is ignored
+            if (noData.count(ch.sampler)) continue;
             if (!seen.insert({ch.target_node, path}).second) {
                 ctx.warn(cp, "a second channel for node " + std::to_string(ch.target_node) + " " + path +
                                  " in the same animation; ignored");
@@ -181,7 +191,10 @@ public:
         // without a target node. After the plain ones, which win a repeated property.
         const json& rawChannels = ctx.doc["animations"][std::size_t(index)]["channels"];
         for (std::size_t c = 0; c < rawChannels.size(); ++c)
-            if (rawChannels[c]["target"]["path"] == "pointer")
+            if (const json& target = rawChannels[c]["target"];
+                target["path"] == "pointer" && target.contains("extensions") &&
+                target["extensions"].contains("KHR_animation_pointer") &&
+                !noData.count(rawChannels[c]["sampler"].get<int>()))
                 addPointerChannel(int(c), pointer(base, "channels", c), out.controller, seen);
         return out;
     }

@@ -117,7 +117,12 @@ void validatePointerChannel(Context& ctx, const json& channel, const std::string
         ctx.fail(Kind::Malformed, tp + "/node", "must not be set when path is \"pointer\" (KHR_animation_pointer)");
     const std::string ep = tp + "/extensions/KHR_animation_pointer";
     const json* ext = member(member(&target, "extensions"), "KHR_animation_pointer");
-    if (!ext) ctx.fail(Kind::Malformed, ep, "required for target path \"pointer\" (KHR_animation_pointer)");
+    if (!ext) {
+        // Without the extension "pointer" is just a path glTF does not define: the
+        // validator warns (VALUE_NOT_IN_LIST), and so do we; the builder skips it.
+        ctx.warn(tp + "/path", "target path \"pointer\" without a KHR_animation_pointer object; ignored");
+        return;
+    }
     if (!ext->is_object()) ctx.fail(Kind::Malformed, ep, "must be an object");
     const std::string pp = ep + "/pointer";
     const json* pv = checks::member(*ext, "pointer");

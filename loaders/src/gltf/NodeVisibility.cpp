@@ -17,7 +17,7 @@ const json* visibility(const json& node) {
 
 } // namespace
 
-void validateNodeVisibility(const Context& ctx) {
+void validateNodeVisibility(Context& ctx) {
     auto nodes = ctx.doc.find("nodes");
     if (nodes == ctx.doc.end() || !nodes->is_array()) return;
     for (std::size_t i = 0; i < nodes->size(); ++i) {
@@ -29,7 +29,9 @@ void validateNodeVisibility(const Context& ctx) {
             if (it.key() == "visible") {
                 if (!it->is_boolean()) ctx.fail(Kind::Malformed, p + "/visible", "must be a boolean");
             } else if (it.key() != "extras") {
-                ctx.fail(Kind::Malformed, pointer(p, it.key()), "unknown field '" + it.key() + "'");
+                // Not our extension: an unknown property is the validator's warning
+                // (UNEXPECTED_PROPERTY), not an error — only TESSERA_m3g is strict.
+                ctx.warn(pointer(p, it.key()), "unknown property '" + it.key() + "' of " + NAME + "; ignored");
             }
         }
     }

@@ -13,7 +13,7 @@ namespace tessera::loaders::gltf {
 
 /// Validate phase: each node's KHR_node_visibility is an object whose only
 /// fields are `visible` (a boolean) and `extras`; ImportError Malformed otherwise.
-void validateNodeVisibility(const Context& ctx);
+void validateNodeVisibility(Context& ctx);
 
 /// Build phase: disables rendering of `group` (glTF node `node`) when the file
 /// says `visible: false`; leaves it alone otherwise.
