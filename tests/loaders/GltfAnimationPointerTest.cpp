@@ -168,17 +168,6 @@ float gltfCubic(float s, float delta, float v0, float b0, float v1, float a1) {
            (s3 - s2) * delta * a1;
 }
 
-void requireImportError(GltfTestFile f, const std::string& name, const std::string& jsonPath,
-                        const std::string& problem) {
-    try {
-        tessera::loaders::importGltf(f.write(name));
-        FAIL("no ImportError");
-    } catch (const tessera::loaders::ImportError& e) {
-        CHECK(e.jsonPath() == jsonPath);
-        CHECK(e.problem() == problem);
-    }
-}
-
 } // namespace
 
 TEST_CASE("GltfAnimationPointer: each pointer drives its M3G property with the mapping's values",
@@ -267,31 +256,31 @@ TEST_CASE("GltfAnimationPointer: bad pointers are refused with their JSON path",
         f.doc["animations"][0]["channels"][0]["target"]["extensions"]["KHR_animation_pointer"]["pointer"] = pointer;
         return f;
     };
-    requireImportError(withPointer("nodes/0/translation"), "ptr_syntax.gltf", p0,
+    requireImportError(withPointer("nodes/0/translation").write("ptr_syntax.gltf"), p0,
                        "'nodes/0/translation' is not a JSON pointer (RFC 6901: '/' before each token, '~' only in "
                        "~0 and ~1)");
-    requireImportError(withPointer("/nodes/0/transl~2ation"), "ptr_tilde.gltf", p0,
+    requireImportError(withPointer("/nodes/0/transl~2ation").write("ptr_tilde.gltf"), p0,
                        "'/nodes/0/transl~2ation' is not a JSON pointer (RFC 6901: '/' before each token, '~' only "
                        "in ~0 and ~1)");
-    requireImportError(withPointer("/nodes/9/translation"), "ptr_range.gltf", p0,
+    requireImportError(withPointer("/nodes/9/translation").write("ptr_range.gltf"), p0,
                        "'/nodes/9/translation': node 9 does not exist (the file has 6)");
-    requireImportError(withPointer("/nodes/01/translation"), "ptr_index.gltf", p0,
+    requireImportError(withPointer("/nodes/01/translation").write("ptr_index.gltf"), p0,
                        "'/nodes/01/translation': '01' is not a node index");
-    requireImportError(withPointer("/extensions/KHR_lights_punctual/lights/1/color"), "ptr_light.gltf", p0,
+    requireImportError(withPointer("/extensions/KHR_lights_punctual/lights/1/color").write("ptr_light.gltf"), p0,
                        "'/extensions/KHR_lights_punctual/lights/1/color': light 1 does not exist (the file has 1)");
-    requireImportError(withPointer("/nodes/0/weights"), "ptr_weights.gltf", p0,
+    requireImportError(withPointer("/nodes/0/weights").write("ptr_weights.gltf"), p0,
                        "'/nodes/0/weights' is not defined in the asset: node 0 has no morph targets");
     {
         GltfTestFile f = pointerFile(); // channel 8 is zfar
         f.doc["cameras"][0]["perspective"].erase("zfar");
-        requireImportError(f, "ptr_zfar.gltf", "/animations/0/channels/8/target/extensions/KHR_animation_pointer/pointer",
+        requireImportError(f.write("ptr_zfar.gltf"), "/animations/0/channels/8/target/extensions/KHR_animation_pointer/pointer",
                            "'/cameras/0/perspective/zfar' is not defined in the asset: camera 0 has no zfar (an "
                            "infinite projection)");
     }
     {
         // The translation pointer's output (VEC3, accessor 4) on a VEC4 property.
         GltfTestFile f = withPointer("/materials/0/pbrMetallicRoughness/baseColorFactor");
-        requireImportError(f, "ptr_type.gltf", "/animations/0/samplers/0/output",
+        requireImportError(f.write("ptr_type.gltf"), "/animations/0/samplers/0/output",
                            "accessor 4 is VEC3 of componentType 5126, pointer "
                            "'/materials/0/pbrMetallicRoughness/baseColorFactor' needs VEC4 of a float or integer "
                            "componentType");
@@ -299,14 +288,14 @@ TEST_CASE("GltfAnimationPointer: bad pointers are refused with their JSON path",
     {
         GltfTestFile f = pointerFile(); // the visibility bool (sampler 11) made LINEAR
         f.doc["animations"][0]["samplers"][11]["interpolation"] = "LINEAR";
-        requireImportError(f, "ptr_bool.gltf", "/animations/0/samplers/11/interpolation",
+        requireImportError(f.write("ptr_bool.gltf"), "/animations/0/samplers/11/interpolation",
                            "pointer '/nodes/4/extensions/KHR_node_visibility/visible' animates a bool, which needs "
                            "STEP, not LINEAR");
     }
     {
         GltfTestFile f = pointerFile();
         f.doc["animations"][0]["channels"][0]["target"]["node"] = 0;
-        requireImportError(f, "ptr_node.gltf", c0 + "/node",
+        requireImportError(f.write("ptr_node.gltf"), c0 + "/node",
                            "must not be set when path is \"pointer\" (KHR_animation_pointer)");
     }
     {
@@ -357,17 +346,18 @@ TEST_CASE("GltfAnimationPointer: the validator's KHR_animation_pointer files are
         {"invalid_channel_target_node.gltf", "/animations/0/channels/0/target/node"},
         {"invalid_pointer_syntax.gltf", "/animations/0/channels/0/target/extensions/KHR_animation_pointer/pointer"},
         {"missing_pointer.gltf", "/animations/0/channels/0/target/extensions/KHR_animation_pointer/pointer"},
-        {"unexpected_extension.gltf", "/animations/0/channels/0/target/extensions/KHR_animation_pointer"},
     };
     // Imported with a warning at this path: the others have sampler inputs without a
     // bufferView (all zeros: no keys, so the channel is ignored), or a "pointer"
-    // path without the extension (a path glTF does not define: the validator warns).
+    // path without the extension on its target (a path glTF does not define: the
+    // validator warns; unexpected_extension has the object on the channel instead).
     const std::string input = "/animations/0/samplers/0/input";
     const std::map<std::string, std::string> warned = {
         {"valid.gltf", input},
         {"custom_property.gltf", input},
         {"invalid_channel_target_path.gltf", input},
         {"missing_extension_declaration.gltf", "/animations/0/channels/0/target/path"},
+        {"unexpected_extension.gltf", "/animations/0/channels/0/target/path"},
     };
     int files = 0;
     for (const auto& entry : std::filesystem::directory_iterator(dir)) {

@@ -84,16 +84,6 @@ glm::vec3 gltfCubic(float s, float delta, glm::vec3 v0, glm::vec3 b0, glm::vec3 
            (s3 - s2) * delta * a1;
 }
 
-void requireImportError(GltfTestFile f, const std::string& name, const char* jsonPath, const std::string& problem) {
-    try {
-        tessera::loaders::importGltf(f.write(name));
-        FAIL("no ImportError");
-    } catch (const tessera::loaders::ImportError& e) {
-        CHECK(e.jsonPath() == jsonPath);
-        CHECK(e.problem() == problem);
-    }
-}
-
 } // namespace
 
 TEST_CASE("GltfAnimation: channels and samplers at given times match the glTF formulas", "[loaders][gltf][animation]") {
@@ -154,11 +144,9 @@ TEST_CASE("GltfAnimation: the corpus animations import without 'not supported'",
     for (const char* file : {"AnimatedCube/glTF/AnimatedCube.gltf", "BoxAnimated/glTF/BoxAnimated.gltf",
                              "InterpolationTest/glTF/InterpolationTest.gltf", "AnimatedTriangle/glTF/AnimatedTriangle.gltf"}) {
         INFO(file);
-        const auto path = sample(file);
-        if (path.empty()) continue;
-        auto scene = tessera::loaders::importGltf(path);
-        for (const auto& w : scene.diagnostics.warnings)
-            CHECK(w.message.find("not supported") == std::string::npos);
+        auto imported = importSampleFully(file);
+        if (!imported) continue;
+        auto& scene = *imported;
         REQUIRE(!scene.animations.empty());
         for (std::size_t i = 0; i < scene.animations.size(); ++i) {
             CHECK(scene.animations[i].duration > 0.0f);
@@ -172,7 +160,7 @@ TEST_CASE("GltfAnimation: bad samplers are refused with their JSON path", "[load
         GltfTestFile f = animationFile();
         const int in = f.floats({0, 1, 0.5f}, "SCALAR");
         f.doc["animations"][0]["samplers"][0]["input"] = in;
-        requireImportError(f, "anim_decreasing.gltf", "/animations/0/samplers/0/input",
+        requireImportError(f.write("anim_decreasing.gltf"), "/animations/0/samplers/0/input",
                            "accessor " + std::to_string(in) +
                                ": time 0.500000 (element 2) is not greater than the previous 1.000000 (times must "
                                "increase strictly)");
@@ -181,21 +169,21 @@ TEST_CASE("GltfAnimation: bad samplers are refused with their JSON path", "[load
         GltfTestFile f = animationFile();
         const int out = f.floats({0, 0, 0, 1, 1, 1}, "VEC3");
         f.doc["animations"][0]["samplers"][0]["output"] = out;
-        requireImportError(f, "anim_count.gltf", "/animations/0/samplers/0/output",
+        requireImportError(f.write("anim_count.gltf"), "/animations/0/samplers/0/output",
                            "accessor " + std::to_string(out) + " has 2 elements, channel 0 needs 3 (input count 3)");
     }
     {
         GltfTestFile f = animationFile();
         const int out = f.floats({0, 0, 0, 1, 1, 1}, "VEC3");
         f.doc["animations"][0]["samplers"][3]["output"] = out;
-        requireImportError(f, "anim_cubic_count.gltf", "/animations/0/samplers/3/output",
+        requireImportError(f.write("anim_cubic_count.gltf"), "/animations/0/samplers/3/output",
                            "accessor " + std::to_string(out) +
                                " has 2 elements, channel 3 needs 6 (input count 2 × 3 for CUBICSPLINE)");
     }
     {
         GltfTestFile f = animationFile();
         f.doc["animations"][0]["channels"][1]["target"]["node"] = 9;
-        requireImportError(f, "anim_node.gltf", "/animations/0/channels/1/target/node",
+        requireImportError(f.write("anim_node.gltf"), "/animations/0/channels/1/target/node",
                            "node 9 does not exist (the file has 3)");
     }
 }

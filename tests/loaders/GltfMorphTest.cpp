@@ -98,11 +98,9 @@ TEST_CASE("GltfMorph: the corpus morph models import morphing, without 'not supp
                              "AnimatedMorphCube/glTF-Quantized/AnimatedMorphCube.gltf",
                              "MorphStressTest/glTF-Binary/MorphStressTest.glb"}) {
         INFO(file);
-        const auto path = sample(file);
-        if (path.empty()) continue;
-        auto scene = tessera::loaders::importGltf(path);
-        for (const auto& w : scene.diagnostics.warnings)
-            CHECK(w.message.find("not supported") == std::string::npos);
+        auto imported = importSampleFully(file);
+        if (!imported) continue;
+        auto& scene = *imported;
         CHECK(!morphs(*scene.world).empty());
         CHECK(!scene.animations.empty());
     }

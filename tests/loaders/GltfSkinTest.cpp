@@ -81,17 +81,6 @@ void requireNear(const glm::vec3& a, const glm::vec3& b) {
     REQUIRE(glm::length(a - b) < 1e-5f);
 }
 
-void requireImportError(const std::filesystem::path& file, const char* jsonPath, const std::string& problem) {
-    try {
-        tessera::loaders::importGltf(file);
-        FAIL("no ImportError");
-    } catch (const tessera::loaders::ImportError& e) {
-        CHECK(e.kind() == Kind::Malformed);
-        CHECK(e.jsonPath() == jsonPath);
-        CHECK(e.problem() == problem);
-    }
-}
-
 } // namespace
 
 TEST_CASE("GltfSkin: joints, inverse bind matrices and weights give the hand-computed pose", "[loaders][gltf][skin]") {
@@ -132,11 +121,9 @@ TEST_CASE("GltfSkin: the corpus skins import skinned, without 'not supported'", 
                              "CesiumMan/glTF/CesiumMan.gltf", "Fox/glTF/Fox.gltf",
                              "RecursiveSkeletons/glTF-Binary/RecursiveSkeletons.glb"}) {
         INFO(file);
-        const auto path = sample(file);
-        if (path.empty()) continue;
-        auto scene = tessera::loaders::importGltf(path);
-        for (const auto& w : scene.diagnostics.warnings)
-            CHECK(w.message.find("not supported") == std::string::npos);
+        auto imported = importSampleFully(file);
+        if (!imported) continue;
+        auto& scene = *imported;
         CHECK(findSkinned(*scene.world) != nullptr);
         CHECK(!scene.animations.empty());
     }
@@ -145,10 +132,10 @@ TEST_CASE("GltfSkin: the corpus skins import skinned, without 'not supported'", 
 TEST_CASE("GltfSkin: bad skins are refused with their JSON path", "[loaders][gltf][skin][errors]") {
     requireImportError(skinFile(true, [](GltfTestFile& f) { f.doc["skins"][0]["joints"] = {1, 7}; })
                            .write("skin_bad_joint.gltf"),
-                       "/skins/0/joints/1", "node 7 does not exist (the file has 3)");
+                       "/skins/0/joints/1", "node 7 does not exist (the file has 3)", Kind::Malformed);
     requireImportError(skinFile(true, [](GltfTestFile& f) { f.doc["skins"][0]["joints"] = {2, 2}; })
                            .write("skin_twice.gltf"),
-                       "/skins/0/joints/1", "node 2 is listed twice");
+                       "/skins/0/joints/1", "node 2 is listed twice", Kind::Malformed);
     // Vertex 1 uses joint 2 of a two-joint skin, with weight 1.
     GltfTestFile f = skinFile(true, [](GltfTestFile& g) {
         g.doc["meshes"][0]["primitives"][0]["attributes"]["JOINTS_0"] =
@@ -156,11 +143,11 @@ TEST_CASE("GltfSkin: bad skins are refused with their JSON path", "[loaders][glt
     });
     const int joints = f.doc["meshes"][0]["primitives"][0]["attributes"]["JOINTS_0"].get<int>();
     requireImportError(f.write("skin_joint_range.gltf"), "/meshes/0/primitives/0/attributes/JOINTS_0",
-                       "accessor " + std::to_string(joints) + ": vertex 1 uses joint 2, the skin has 2 joints");
+                       "accessor " + std::to_string(joints) + ": vertex 1 uses joint 2, the skin has 2 joints", Kind::Malformed);
     GltfTestFile g = skinFile(true, [](GltfTestFile& h) {
         h.doc["skins"][0]["inverseBindMatrices"] = h.floats(std::vector<float>(16, 0.0f), "MAT4");
     });
     const int ibm = g.doc["skins"][0]["inverseBindMatrices"].get<int>();
     requireImportError(g.write("skin_ibm_count.gltf"), "/skins/0/inverseBindMatrices",
-                       "accessor " + std::to_string(ibm) + " has 1 matrices for 2 joints");
+                       "accessor " + std::to_string(ibm) + " has 1 matrices for 2 joints", Kind::Malformed);
 }

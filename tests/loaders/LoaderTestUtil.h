@@ -1,5 +1,6 @@
-// Helpers shared by the loader tests: paths to the corpus and test data, and a
-// depth-first walk of an imported World collecting meshes, cameras and lights.
+// Helpers shared by the loader tests: paths to the corpus and test data, a
+// depth-first walk of an imported World collecting meshes, cameras and lights, and
+// the two import checks the feature tests make.
 #pragma once
 
 #include <loaders/GltfImporter.h>
@@ -11,6 +12,7 @@
 #include <catch2/catch.hpp>
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -28,6 +30,31 @@ inline std::filesystem::path sample(const std::string& relative) {
         return {};
     }
     return p;
+}
+
+/// Imports `file` expecting an ImportError at exactly `jsonPath` saying exactly
+/// `problem` (and of `kind`, when given).
+inline void requireImportError(const std::filesystem::path& file, const std::string& jsonPath,
+                               const std::string& problem,
+                               std::optional<tessera::loaders::ImportError::Kind> kind = std::nullopt) {
+    try {
+        tessera::loaders::importGltf(file);
+        FAIL("no ImportError");
+    } catch (const tessera::loaders::ImportError& e) {
+        if (kind) CHECK(e.kind() == *kind);
+        CHECK(e.jsonPath() == jsonPath);
+        CHECK(e.problem() == problem);
+    }
+}
+
+/// Imports the sample model `relative` (nullopt when the corpus is absent) and checks
+/// that no warning says a feature is "not supported".
+inline std::optional<tessera::loaders::ImportResult> importSampleFully(const std::string& relative) {
+    const auto path = sample(relative);
+    if (path.empty()) return std::nullopt;
+    auto scene = tessera::loaders::importGltf(path);
+    for (const auto& w : scene.diagnostics.warnings) CHECK(w.message.find("not supported") == std::string::npos);
+    return scene;
 }
 
 struct Collected {
