@@ -12,6 +12,7 @@ add_library(tessera_loaders
   src/gltf/GltfValidate.cpp
   src/gltf/GltfExtensions.cpp
   src/gltf/GltfDataChecks.cpp
+  src/gltf/SkinAnimationDataChecks.cpp
   src/gltf/GltfSchemaChecks.cpp
   src/gltf/AccessorReader.cpp
   src/gltf/SceneBuilder.cpp

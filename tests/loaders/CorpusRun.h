@@ -50,19 +50,6 @@ inline const std::map<std::string, std::string>& toleratedValidatorErrors() {
     return list;
 }
 
-/// Validator errors inside data this slice does not import yet (skins, morph targets,
-/// animations): accepted for now and reported as pending, because the engineers adding
-/// those features add their checks with them. By code, or by where the error is.
-inline bool pendingFeatureError(const std::string& code, const std::string& pointer) {
-    for (const char* prefix : {"ANIMATION_", "ACCESSOR_ANIMATION_", "KHR_ANIMATION_POINTER_", "SKIN_", "NODE_SKIN",
-                               "ACCESSOR_JOINTS_", "ACCESSOR_WEIGHTS_", "ACCESSOR_INVALID_IBM", "INVALID_IBM_",
-                               "MESH_PRIMITIVE_MORPH_", "MESH_PRIMITIVES_UNEQUAL_TARGETS", "MESH_INVALID_WEIGHTS",
-                               "MESH_PRIMITIVE_JOINTS_WEIGHTS", "NODE_WEIGHTS_"})
-        if (code.rfind(prefix, 0) == 0) return true;
-    return pointer.rfind("/animations", 0) == 0 || pointer.rfind("/skins", 0) == 0 ||
-           pointer.find("/targets/") != std::string::npos;
-}
-
 /// True when `pointer` lies inside an extension object (".../extensions/NAME/...") of an
 /// extension the importer does not implement: it ignores that object, so nothing in it
 /// can change what is imported.
@@ -96,7 +83,7 @@ inline const std::map<std::string, std::string>& listedFiles() {
         {"khronos-validator-tests/base/data/image/unrecognized_format.gltf", "every image is decoded at import; one that cannot be is refused"},
         {"khronos-validator-tests/ext/EXT_texture_webp/data/image/valid.gltf", "WebP images cannot be decoded: refused"},
         {"khronos-validator-tests/ext/EXT_texture_webp/data/texture/valid.gltf", "WebP images cannot be decoded: refused"},
-        {"tinygltf-models/models/regression/unassigned-skeleton.gltf", "accepted, pending: its BUFFER_VIEW_TARGET_OVERRIDE is a bufferView shared by vertex data and the skin/animation accessors (its other errors), which only the pending skin and animation checks can see"},
+        {"khronos-validator-tests/base/data/skin/no_common_root.gltf", "accepted (a warning): joints without a common root are imported, since the mirror skeleton copies each joint's own ancestors; Khronos' Animation_Skin_06 (meant valid) has SKIN_NO_COMMON_ROOT too"},
         {"khronos-validator-tests/base/data/image/invalid_data_uri_mime_type.gltf", "accepted: images are decoded by their content, and GIF data URIs are a deliberate leniency of the importer"},
     };
     return list;
@@ -249,21 +236,15 @@ inline Verdict judgeByRule(const CorpusFile& f, const Outcome& o) {
         return v;
     }
     std::vector<std::string> untolerated;
-    bool pending = false;
     for (const auto& [code, where] : f.errors) {
         if (toleratedValidatorErrors().count(code) || insideIgnoredExtension(where)) continue;
-        if (pendingFeatureError(code, where)) {
-            pending = true;
-            continue;
-        }
         untolerated.push_back(code + (where.empty() ? "" : " at " + where));
     }
     if (untolerated.empty() && !f.errors.empty()) {
-        v.outcome = pending ? "loaded (pending)" : "loaded (tolerated)";
+        v.outcome = "loaded (tolerated)";
         std::vector<std::string> codes;
         for (const auto& e : f.errors) codes.push_back(e.first + (e.second.empty() ? "" : " at " + e.second));
-        v.reason = "validator errors " + std::string(pending ? "pending or tolerated: " : "tolerated: ") +
-                   joined(codes, "; ");
+        v.reason = "validator errors tolerated: " + joined(codes, "; ");
         return v;
     }
     return {false, "loaded", "an invalid file was accepted; validator errors: " + joined(untolerated, "; ")};

@@ -346,6 +346,8 @@ TEST_CASE("GltfAnimationPointer: the validator's KHR_animation_pointer files are
         {"invalid_channel_target_node.gltf", "/animations/0/channels/0/target/node"},
         {"invalid_pointer_syntax.gltf", "/animations/0/channels/0/target/extensions/KHR_animation_pointer/pointer"},
         {"missing_pointer.gltf", "/animations/0/channels/0/target/extensions/KHR_animation_pointer/pointer"},
+        // A plain path with the extension object: the validator's error, so refused.
+        {"invalid_channel_target_path.gltf", "/animations/0/channels/0/target/extensions/KHR_animation_pointer"},
     };
     // Imported with a warning at this path: the others have sampler inputs without a
     // bufferView (all zeros: no keys, so the channel is ignored), or a "pointer"
@@ -355,7 +357,6 @@ TEST_CASE("GltfAnimationPointer: the validator's KHR_animation_pointer files are
     const std::map<std::string, std::string> warned = {
         {"valid.gltf", input},
         {"custom_property.gltf", input},
-        {"invalid_channel_target_path.gltf", input},
         {"missing_extension_declaration.gltf", "/animations/0/channels/0/target/path"},
         {"unexpected_extension.gltf", "/animations/0/channels/0/target/path"},
     };

@@ -50,6 +50,15 @@ void validateAnimations(Context& ctx) {
             const auto shape = checks::accessorShape(ctx, in);
             if (shape.type != "SCALAR" || shape.componentType != 5126)
                 ctx.fail(Kind::Malformed, sp + "/input", "accessor " + std::to_string(in) + " is not SCALAR FLOAT");
+            const json& input = checks::root(ctx, "accessors")[std::size_t(in)];
+            if (!input.contains("min") || !input.contains("max"))
+                ctx.fail(Kind::Malformed, sp + "/input",
+                         "accessor " + std::to_string(in) + " has no min and max, which an animation input must have");
+            if (samplers[s].contains("interpolation") && samplers[s]["interpolation"] == "CUBICSPLINE" &&
+                shape.count < 2)
+                ctx.fail(Kind::Malformed, sp + "/input",
+                         "accessor " + std::to_string(in) + " has " + std::to_string(shape.count) +
+                             " key, CUBICSPLINE needs at least 2");
             if (const json* i = checks::member(samplers[s], "interpolation")) {
                 if (!i->is_string()) ctx.fail(Kind::Malformed, sp + "/interpolation", "must be a string");
                 const std::string v = i->get<std::string>();
@@ -57,6 +66,7 @@ void validateAnimations(Context& ctx) {
                     ctx.fail(Kind::Malformed, sp + "/interpolation", "invalid interpolation '" + v + "'");
             }
         }
+        std::map<std::pair<std::int64_t, std::string>, std::size_t> animated; // (node, path) → first channel
         for (std::size_t c = 0; c < channels.size(); ++c) {
             const std::string cp = pointer(p, "channels", c);
             const json* sv = checks::member(channels[c], "sampler");
@@ -71,11 +81,25 @@ void validateAnimations(Context& ctx) {
             if (!path->is_string()) ctx.fail(Kind::Malformed, tp + "/path", "must be a string");
             const std::string name = path->get<std::string>();
             const std::int64_t node = checks::indexMember(ctx, *target, "node", tp, "nodes", "node", false);
+            if (name != "pointer" && target->contains("extensions") &&
+                (*target)["extensions"].contains("KHR_animation_pointer"))
+                ctx.fail(Kind::Malformed, tp + "/extensions/KHR_animation_pointer",
+                         "the target path must be \"pointer\" with this extension, not '" + name + "'");
             if (name == "pointer") { // KHR_animation_pointer (AnimationPointer.cpp)
                 validatePointerChannel(ctx, channels[c], cp, samplers[si], pointer(p, "samplers", si));
                 continue;
             }
             if (!isNodePath(name) || node < 0) continue; // reported (or ignored) when building
+            // One channel per node property (ANIMATION_DUPLICATE_TARGETS), reported at the
+            // first one as the validator does; glTF never animates a node's matrix
+            // (ANIMATION_CHANNEL_TARGET_NODE_MATRIX).
+            if (auto [it, fresh] = animated.emplace(std::make_pair(node, name), c); !fresh)
+                ctx.fail(Kind::Malformed, pointer(p, "channels", it->second, "target"),
+                         "channel " + std::to_string(c) + " animates the same node " + std::to_string(node) + " " +
+                             name);
+            if (name != "weights" && nodes[std::size_t(node)].contains("matrix"))
+                ctx.fail(Kind::Malformed, tp,
+                         "node " + std::to_string(node) + " has a matrix; a channel may not animate its " + name);
 
             std::size_t perKey = 1;
             if (name == "weights") {

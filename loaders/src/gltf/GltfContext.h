@@ -116,6 +116,8 @@ inline constexpr int MAX_JSON_DEPTH = 256;
 void checkJsonDepth(const Context& ctx);
 void parseWithTinyGltf(Context& ctx); ///< GltfParse.cpp: tinygltf + OIIO image hook
 void checkData(Context& ctx);         ///< GltfDataChecks.cpp: the accessors' values
+/// SkinAnimationDataChecks.cpp: the values of inverse bind matrices, rotation keys, joints
+void checkSkinAnimationData(Context& ctx);
 ImportResult buildScene(Context& ctx); ///< SceneBuilder.cpp
 
 } // namespace tessera::loaders::gltf

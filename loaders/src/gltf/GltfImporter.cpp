@@ -37,6 +37,7 @@ template <class Read> ImportResult runPhases(gltf::Context& ctx, Diagnostics& di
         gltf::decodeMeshoptViews(ctx);
         gltf::decodeDracoPrimitives(ctx);
         gltf::checkData(ctx);
+        gltf::checkSkinAnimationData(ctx);
         ImportResult result = gltf::buildScene(ctx);
         result.diagnostics = std::move(diagnostics);
         return result;

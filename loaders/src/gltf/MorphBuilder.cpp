@@ -24,6 +24,18 @@ void checkWeights(const Context& ctx, const json& o, const std::string& path, st
             ctx.fail(Kind::Malformed, pointer(p, i), "must be a finite number");
 }
 
+/// A target attribute needs the same attribute in the primitive, with as many
+/// elements (MESH_PRIMITIVE_MORPH_TARGET_NO_BASE_ACCESSOR, …_INVALID_ATTRIBUTE_COUNT).
+void checkBase(const Context& ctx, const json& prim, const std::string& name, std::int64_t a, const std::string& ap) {
+    const json* base = checks::member(prim["attributes"], name.c_str());
+    if (!base) ctx.fail(Kind::Malformed, ap, "the primitive has no " + name + " attribute for this target to move");
+    const std::int64_t n = checks::accessorShape(ctx, a).count, b = checks::accessorShape(ctx, base->get<std::int64_t>()).count;
+    if (n != b)
+        ctx.fail(Kind::Malformed, ap,
+                 "accessor " + std::to_string(a) + " has " + std::to_string(n) + " elements, the primitive's " + name +
+                     " has " + std::to_string(b));
+}
+
 std::size_t targetsOf(const json& mesh) {
     const json& prims = mesh["primitives"];
     return prims[0].contains("targets") ? prims[0]["targets"].size() : 0;
@@ -53,6 +65,7 @@ void validateMorphTargets(Context& ctx) {
                 for (auto it = (*targets)[t].begin(); it != (*targets)[t].end(); ++it) {
                     const std::string ap = pointer(p, "targets", t, it.key());
                     const std::int64_t a = checks::index(ctx, it.value(), ap, accessors, "accessor");
+                    checkBase(ctx, prims[k], it.key(), a, ap);
                     if (it.key() != "POSITION" && it.key() != "NORMAL") continue;
                     const auto s = checks::accessorShape(ctx, a);
                     const bool ok = s.type == "VEC3" &&

@@ -12,6 +12,102 @@
 
 namespace tessera::loaders::gltf {
 
+namespace {
+
+/// Each node's parent (-1 for a root), from the validated children arrays.
+std::vector<std::int64_t> parentsOf(const json& nodes) {
+    std::vector<std::int64_t> parent(nodes.size(), -1);
+    for (std::size_t i = 0; i < nodes.size(); ++i)
+        if (const json* c = checks::member(nodes[i], "children"))
+            for (const json& child : *c) parent[child.get<std::size_t>()] = std::int64_t(i);
+    return parent;
+}
+
+std::int64_t rootOf(const std::vector<std::int64_t>& parent, std::int64_t n) {
+    while (parent[std::size_t(n)] >= 0) n = parent[std::size_t(n)];
+    return n;
+}
+
+bool isAncestorOrSelf(const std::vector<std::int64_t>& parent, std::int64_t a, std::int64_t n) {
+    for (; n >= 0; n = parent[std::size_t(n)])
+        if (n == a) return true;
+    return false;
+}
+
+/// The skeleton must be an ancestor (or itself) of every joint (SKIN_SKELETON_INVALID);
+/// a skinned node's scene must hold its joints (NODE_SKIN_NO_SCENE). Joints under
+/// different roots (SKIN_NO_COMMON_ROOT) are only a warning: the mirror skeleton
+/// (SkinBuilder::mirror) copies each joint's own ancestors, so no common root is
+/// needed, and Khronos' Animation_Skin_06 (meant valid) has none.
+void checkSkinHierarchy(Context& ctx) {
+    const json& skins = checks::root(ctx, "skins");
+    const json& nodes = checks::root(ctx, "nodes");
+    const std::vector<std::int64_t> parent = parentsOf(nodes);
+    for (std::size_t s = 0; s < skins.size(); ++s) {
+        const std::string p = pointer("/skins", s);
+        const json& joints = skins[s]["joints"];
+        const std::int64_t root = rootOf(parent, joints[0].get<std::int64_t>());
+        for (const json& j : joints)
+            if (rootOf(parent, j.get<std::int64_t>()) != root) {
+                ctx.warn(p + "/joints", "the joints do not have a common root");
+                break;
+            }
+        if (const json* sk = checks::member(skins[s], "skeleton"))
+            for (const json& j : joints)
+                if (!isAncestorOrSelf(parent, sk->get<std::int64_t>(), j.get<std::int64_t>()))
+                    ctx.fail(Kind::Malformed, p + "/skeleton",
+                             "node " + sk->dump() + " is not an ancestor of joint node " + j.dump());
+    }
+    const json& scenes = checks::root(ctx, "scenes");
+    for (std::size_t sc = 0; sc < scenes.size(); ++sc) {
+        const json* roots = checks::member(scenes[sc], "nodes");
+        if (!roots) continue;
+        std::set<std::int64_t> inScene;
+        for (const json& r : *roots) inScene.insert(r.get<std::int64_t>());
+        for (std::size_t i = 0; i < nodes.size(); ++i) {
+            if (!nodes[i].contains("skin") || !nodes[i].contains("mesh") ||
+                !inScene.count(rootOf(parent, std::int64_t(i))))
+                continue;
+            for (const json& j : skins[nodes[i]["skin"].get<std::size_t>()]["joints"])
+                if (!inScene.count(rootOf(parent, j.get<std::int64_t>())))
+                    ctx.fail(Kind::Malformed, pointer("/nodes", i, "skin"),
+                             "joint node " + j.dump() + " of the skin is not in scene " + std::to_string(sc) +
+                                 ", which holds this skinned node");
+        }
+    }
+}
+
+/// JOINTS_n and WEIGHTS_n come in pairs (MESH_PRIMITIVE_JOINTS_WEIGHTS_MISMATCH), and a
+/// node with a skin needs a mesh with joints (NODE_SKIN_WITH_NON_SKINNED_MESH).
+void checkSkinnedMeshes(Context& ctx) {
+    const json& meshes = checks::root(ctx, "meshes");
+    for (std::size_t m = 0; m < meshes.size(); ++m)
+        for (std::size_t k = 0; k < meshes[m]["primitives"].size(); ++k) {
+            const json& attrs = meshes[m]["primitives"][k]["attributes"];
+            std::size_t joints = 0, weights = 0;
+            for (auto it = attrs.begin(); it != attrs.end(); ++it) {
+                joints += it.key().rfind("JOINTS_", 0) == 0;
+                weights += it.key().rfind("WEIGHTS_", 0) == 0;
+            }
+            if (joints != weights)
+                ctx.fail(Kind::Malformed, pointer("/meshes", m, "primitives", k, "attributes"),
+                         std::to_string(joints) + " JOINTS_n attributes and " + std::to_string(weights) +
+                             " WEIGHTS_n: they must come in pairs");
+        }
+    const json& nodes = checks::root(ctx, "nodes");
+    for (std::size_t i = 0; i < nodes.size(); ++i) {
+        if (!nodes[i].contains("skin") || !nodes[i].contains("mesh")) continue;
+        bool skinned = false;
+        for (const json& prim : meshes[nodes[i]["mesh"].get<std::size_t>()]["primitives"])
+            skinned = skinned || prim["attributes"].contains("JOINTS_0");
+        if (!skinned)
+            ctx.fail(Kind::Malformed, pointer("/nodes", i, "skin"),
+                     "the node has a skin, but its mesh " + nodes[i]["mesh"].dump() + " has no JOINTS_0");
+    }
+}
+
+} // namespace
+
 void validateSkins(Context& ctx) {
     const json& skins = checks::root(ctx, "skins");
     const std::size_t nodeCount = checks::root(ctx, "nodes").size();
@@ -46,6 +142,8 @@ void validateSkins(Context& ctx) {
     for (std::size_t i = 0; i < nodes.size(); ++i)
         if (nodes[i].contains("skin") && !nodes[i].contains("mesh"))
             ctx.warn(pointer("/nodes", i, "skin"), "the node has a skin but no mesh; ignored");
+    checkSkinHierarchy(ctx);
+    checkSkinnedMeshes(ctx);
 }
 
 namespace {
