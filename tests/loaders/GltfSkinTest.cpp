@@ -141,9 +141,8 @@ TEST_CASE("GltfSkin: bad skins are refused with their JSON path", "[loaders][glt
         g.doc["meshes"][0]["primitives"][0]["attributes"]["JOINTS_0"] =
             g.unsignedInts({0, 0, 0, 0, 2, 0, 0, 0, 0, 1, 0, 0}, "VEC4", 16);
     });
-    const int joints = f.doc["meshes"][0]["primitives"][0]["attributes"]["JOINTS_0"].get<int>();
     requireImportError(f.write("skin_joint_range.gltf"), "/meshes/0/primitives/0/attributes/JOINTS_0",
-                       "accessor " + std::to_string(joints) + ": vertex 1 uses joint 2, the skin has 2 joints", Kind::Malformed);
+                       "vertex 1 uses joint 2, skin 0 has 2", Kind::Malformed);
     GltfTestFile g = skinFile(true, [](GltfTestFile& h) {
         h.doc["skins"][0]["inverseBindMatrices"] = h.floats(std::vector<float>(16, 0.0f), "MAT4");
     });

@@ -5,6 +5,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
+#include <cstddef>
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
@@ -21,8 +23,21 @@ public:
     GltfTestFile() { doc["asset"] = {{"version", "2.0"}}; }
 
     /// A FLOAT accessor of `type` ("SCALAR", "VEC3", "MAT4"…) over `values`.
+    /// It carries the data's own min and max, which glTF requires of animation
+    /// inputs and POSITION (and the importer checks wherever they are given).
     int floats(const std::vector<float>& values, const char* type) {
-        return add(values.data(), values.size() * 4, 5126, type, values.size() / components(type), false);
+        const int a = add(values.data(), values.size() * 4, 5126, type, values.size() / components(type), false);
+        const std::size_t n = std::size_t(components(type));
+        if (values.size() >= n && n > 0) {
+            std::vector<float> lo(values.begin(), values.begin() + std::ptrdiff_t(n)), hi = lo;
+            for (std::size_t i = 0; i < values.size(); ++i) {
+                lo[i % n] = std::min(lo[i % n], values[i]);
+                hi[i % n] = std::max(hi[i % n], values[i]);
+            }
+            doc["accessors"][std::size_t(a)]["min"] = lo;
+            doc["accessors"][std::size_t(a)]["max"] = hi;
+        }
+        return a;
     }
     /// An UNSIGNED_BYTE (bits 8) or UNSIGNED_SHORT (16) accessor, normalized or not.
     int unsignedInts(const std::vector<unsigned>& values, const char* type, int bits, bool normalized = false) {

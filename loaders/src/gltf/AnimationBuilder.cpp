@@ -147,8 +147,10 @@ public:
         double last = 0.0;
         std::set<int> noData; // samplers whose input has no bufferView: all zeros, no keys
         for (std::size_t s = 0; s < anim.samplers.size(); ++s) {
-            const auto& input = ctx.model.accessors[std::size_t(anim.samplers[s].input)];
-            if (input.bufferView < 0 && input.sparse.count <= 0) {
+            // From the raw JSON: tinygltf's Accessor leaves sparse.count uninitialised
+            // when there is no sparse object.
+            const json& input = ctx.doc["accessors"][std::size_t(anim.samplers[s].input)];
+            if (!input.contains("bufferView") && !input.contains("sparse")) {
                 ctx.warn(pointer(base, "samplers", s, "input"),
                          "accessor " + std::to_string(anim.samplers[s].input) +
                              " has no data (all its times are 0); the channels using this sampler are ignored");
