@@ -9,7 +9,7 @@
 //   importGltf        tessera::loaders::importGltf: read, validate, tinygltf with
 //                     the OIIO decode, build the World
 // and prints the medians and the ratio importGltf / (tinygltf + OIIO) as a
-// markdown table (docs/gltf-load-bench.md is its output).
+// markdown table (docs/gltf.md §9 "Load time" is its output).
 //
 //   tessera-bench-gltf-load [--reps N] [--out FILE] [CORPUS_DIR]
 #include "BenchUtil.h"
