@@ -7,6 +7,9 @@ set -euo pipefail
 packages=(
   build-essential g++ cmake ninja-build pkg-config
   libtinygltf-dev nlohmann-json3-dev libglm-dev libopenimageio-dev catch2
+  # OpenImageIO's CMake package names its command-line tools as imported targets and
+  # find_package fails when they are absent; --no-install-recommends leaves them out.
+  openimageio-tools
   libosmesa6-dev
   libdraco-dev libmeshoptimizer-dev
   clang libclang-rt-14-dev
