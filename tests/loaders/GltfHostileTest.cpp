@@ -7,6 +7,7 @@
 // with one defect each, and imported from memory (importGltf(bytes, name, …)) as if
 // they were in tests/loaders/data, where triangle.bin lives.
 #include "LoaderTestUtil.h"
+#include "RenderCompare.h"
 
 #include <loaders/ImageIO.h>
 
@@ -263,6 +264,14 @@ TEST_CASE("GltfHostile: a 2000-deep chain is refused by maxNodeDepth, loads when
         o.maxNodeDepth = 2000;
         const auto r = importJson(chain(2000, backward), data("hostile.gltf"), o);
         CHECK(collect(*r.world).meshes.size() == 1);
+        // And the engine draws it: nothing on the way (import, transforms, traversal)
+        // needs a call stack as deep as the hierarchy's ~2000 frames of a sanitizer build.
+        auto image = std::make_shared<tessera::Image2D>(tessera::Image2D::RGBA, 32, 32);
+        tessera::Graphics3D g3d(1);
+        g3d.bindTarget(*image);
+        g3d.render(*r.world);
+        g3d.releaseTarget();
+        CHECK(coveredPixels(*image) > 0);
     }
 }
 

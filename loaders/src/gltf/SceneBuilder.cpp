@@ -120,8 +120,7 @@ public:
         if (scenes.empty()) {
             ctx.warn("", "the file has no scenes: the world is empty");
         } else {
-            for (int root : scenes[std::size_t(scene)].nodes)
-                result.world->addChild(buildNode(root, glm::mat4(1.0f), result));
+            for (int root : scenes[std::size_t(scene)].nodes) result.world->addChild(buildTree(root, result));
             result.world->setName(scenes[std::size_t(scene)].name);
         }
         // Skinned meshes at the root: their joints give the world placement (SkinBuilder.h).
@@ -177,7 +176,35 @@ private:
     glm::vec3 boundsMin{std::numeric_limits<float>::infinity()};
     glm::vec3 boundsMax{-std::numeric_limits<float>::infinity()};
 
-    Ref<Group> buildNode(int index, const glm::mat4& parentWorld, ImportResult& result) {
+    /// The Groups for node `root` and its descendants. A loop over an explicit stack,
+    /// not recursion: a hierarchy maxNodeDepth (1024) deep must not need a deep call
+    /// stack (a sanitizer build's frames overflowed 8 MiB at depth ~1300). Nodes are
+    /// built in the recursive order — each before its children, the children in
+    /// order — which decides which lights fit in MAX_LIGHTS and the camera order.
+    Ref<Group> buildTree(int root, ImportResult& result) {
+        struct Pending {
+            int node;
+            Group* parent; ///< null for `root`
+            glm::mat4 parentWorld;
+        };
+        std::vector<Pending> pending{{root, nullptr, glm::mat4(1.0f)}};
+        Ref<Group> top;
+        while (!pending.empty()) {
+            const Pending p = pending.back();
+            pending.pop_back();
+            glm::mat4 world(1.0f);
+            Ref<Group> group = buildNode(p.node, p.parentWorld, world, result);
+            if (p.parent) p.parent->addChild(group);
+            else top = group;
+            const auto& children = ctx.model.nodes[std::size_t(p.node)].children;
+            for (auto c = children.rbegin(); c != children.rend(); ++c) pending.push_back({*c, group.get(), world});
+        }
+        return top;
+    }
+
+    /// Node `index`'s Group with its meshes, camera and light (not its child nodes);
+    /// `world` receives its world matrix.
+    Ref<Group> buildNode(int index, const glm::mat4& parentWorld, glm::mat4& world, ImportResult& result) {
         const auto& node = ctx.model.nodes[std::size_t(index)];
         const std::string path = pointer("/nodes", index);
         auto group = std::make_shared<Group>();
@@ -202,7 +229,7 @@ private:
                 group->setScale(glm::vec3(float(node.scale[0]), float(node.scale[1]), float(node.scale[2])));
             local = group->getCompositeTransform();
         }
-        const glm::mat4 world = parentWorld * local;
+        world = parentWorld * local;
         const bool flip = glm::determinant(world) < 0.0f;
 
         if (node.mesh >= 0) {
@@ -228,7 +255,6 @@ private:
         addLight(*group, index, path);
         m3g::applyNode(ctx, index, *group);
         applyNodeVisibility(ctx, index, *group);
-        for (int child : node.children) group->addChild(buildNode(child, world, result));
         return group;
     }
 
