@@ -18,12 +18,14 @@
 
 namespace loaders_test {
 
-/// The value the engine uses: array value × scale + bias (positions, texture coordinates).
+/// The value the engine uses: array value × scale + bias (positions, texture coordinates);
+/// a fourth component (colours' alpha) has no bias.
 inline std::vector<float> usedValues(const tessera::VertexArray* a, float scale, const glm::vec3& bias) {
     std::vector<float> out;
     if (!a) return out;
     for (int v = 0; v < a->getVertexCount(); ++v)
-        for (int c = 0; c < a->getComponentCount(); ++c) out.push_back(a->getFloat(v, c) * scale + bias[c]);
+        for (int c = 0; c < a->getComponentCount(); ++c)
+            out.push_back(a->getFloat(v, c) * scale + (c < 3 ? bias[c] : 0.0f));
     return out;
 }
 
@@ -101,12 +103,9 @@ inline void compareMesh(const tessera::Mesh& a, const tessera::Mesh& b) {
           usedValues(vb.getPositions().get(), vb.getPositionScale(), vb.getPositionBias()));
     CHECK(usedValues(va.getNormals().get(), 1.0f, glm::vec3(0.0f)) ==
           usedValues(vb.getNormals().get(), 1.0f, glm::vec3(0.0f)));
-    // Colours within 1e-6: the importer multiplies COLOR_0 by baseColorFactor, and
-    // x·f (f < 1) does not reach every float, so the exporter's quotient may be 1 ulp off.
-    const auto ca = usedValues(va.getColors().get(), 1.0f, glm::vec3(0.0f));
-    const auto cb = usedValues(vb.getColors().get(), 1.0f, glm::vec3(0.0f));
-    REQUIRE(ca.size() == cb.size());
-    for (std::size_t i = 0; i < ca.size(); ++i) CHECK(ca[i] == Approx(cb[i]).epsilon(1e-6).margin(1e-7));
+    // Colours exactly: the exporter writes COLOR_0 as floats under baseColorFactor 1.
+    CHECK(usedValues(va.getColors().get(), 1.0f, glm::vec3(0.0f)) ==
+          usedValues(vb.getColors().get(), 1.0f, glm::vec3(0.0f)));
     CHECK(va.getDefaultColor() == vb.getDefaultColor());
     for (int u = 0; u < tessera::VertexBuffer::MAX_TEXTURE_UNITS; ++u) {
         INFO("texture coordinates " << u);

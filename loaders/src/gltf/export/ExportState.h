@@ -83,10 +83,9 @@ int writeMesh(State& s, const std::vector<const Mesh*>& meshes);
 // Materials, textures, samplers, images, cube maps (MaterialWriter.cpp).
 /// The material for `appearance` (may be null: M3G's defaults) drawing `vertices`;
 /// `flip` when the mesh's world matrix mirrors (the importer's winding flip).
-/// `colorScale` receives the baseColorFactor that the primitive's COLOR_0 must be
-/// divided by (all ones when the colours are written as they are).
+/// `writeColors` receives whether the primitive's COLOR_0 is written (under baseColorFactor 1).
 int writeMaterial(State& s, const Appearance* appearance, const VertexBuffer& vertices, bool flip,
-                  const Mesh& owner, glm::vec4& colorScale, bool& writeColors);
+                  const Mesh& owner, bool& writeColors);
 int writeImage(State& s, const Image2D& image);
 int writeTexture2D(State& s, const Texture2D& texture);
 int writeCubeMap(State& s, const TextureCube& cube);

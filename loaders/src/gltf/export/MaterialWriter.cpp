@@ -165,7 +165,7 @@ int writeCubeMap(State& s, const TextureCube& cube) {
 }
 
 int writeMaterial(State& s, const Appearance* app, const VertexBuffer& vb, bool flip, const Mesh& owner,
-                  glm::vec4& colorScale, bool& writeColors) {
+                  bool& writeColors) {
     const std::string who = describe(*app);
     json m = json::object();
     if (!app->getName().empty()) m["name"] = app->getName();
@@ -173,7 +173,6 @@ int writeMaterial(State& s, const Appearance* app, const VertexBuffer& vb, bool 
     const bool hasColors = vb.getColors() != nullptr;
     json pbr = json::object();
     glm::vec4 base(1.0f);
-    colorScale = glm::vec4(1.0f);
     if (!mat) {
         // Unlit: the importer uses COLOR_0 × baseColorFactor, or baseColorFactor alone.
         m["extensions"]["KHR_materials_unlit"] = json::object();

@@ -58,10 +58,9 @@ int writeMesh(State& s, const std::vector<const Mesh*>& meshes) {
             const Appearance* app = mesh->getAppearance(k).get();
             const IndexBuffer* ib = mesh->getIndexBuffer(k).get();
             if (!app || ib->getIndexCount() == 0) continue; // not drawn (and glTF accessors need count >= 1)
-            glm::vec4 colorScale(1.0f);
             bool writeColors = false;
             json prim = json::object();
-            prim["material"] = writeMaterial(s, app, vb, flip, *mesh, colorScale, writeColors);
+            prim["material"] = writeMaterial(s, app, vb, flip, *mesh, writeColors);
             json attributes = json::object();
             attributes["POSITION"] = cached(s, key("P", positions, vb.getPositionScale(), vb.getPositionBias()), [&] {
                 return writeFloatAccessor(s, scaled(*positions, 3, vb.getPositionScale(), vb.getPositionBias()), 3,
@@ -72,20 +71,10 @@ int writeMesh(State& s, const std::vector<const Mesh*>& meshes) {
                     return writeFloatAccessor(s, n->toFloats(), 3, false, 34962);
                 });
             if (const VertexArray* c = vb.getColors().get(); c && writeColors) {
-                // COLOR_0 × baseColorFactor must give back the engine's colours; a
-                // 3-component array under a translucent factor needs alpha 1/a.
-                const int width = c->getComponentCount() == 4 || colorScale.a != 1.0f ? 4 : 3;
-                const std::string ck = key("C", c, colorScale.r, glm::vec3(colorScale.g, colorScale.b, colorScale.a));
-                attributes["COLOR_0"] = cached(s, ck, [&] {
-                    std::vector<float> values(std::size_t(c->getVertexCount()) * std::size_t(width));
-                    for (int v = 0; v < c->getVertexCount(); ++v)
-                        for (int ch = 0; ch < width; ++ch) {
-                            const float target = ch < c->getComponentCount() ? c->getFloat(v, ch) : 1.0f;
-                            const float f = colorScale[ch];
-                            values[std::size_t(v) * std::size_t(width) + std::size_t(ch)] =
-                                f == 1.0f ? target : preimage(target, target / f, [f](float x) { return x * f; });
-                        }
-                    return writeFloatAccessor(s, values, width, false, 34962);
+                // Written as they are: tracked or unlit colours go under baseColorFactor 1
+                // (writeMaterial), so COLOR_0 alone gives back the engine's colours.
+                attributes["COLOR_0"] = cached(s, key("C", c, 1.0f, glm::vec3(0.0f)), [&] {
+                    return writeFloatAccessor(s, c->toFloats(), c->getComponentCount(), false, 34962);
                 });
             }
             for (int unit = 0; unit < VertexBuffer::MAX_TEXTURE_UNITS; ++unit) {
