@@ -318,7 +318,7 @@ private:
             if (uri && !uri->is_string()) ctx.fail(Kind::Malformed, p + "/uri", "must be a string");
             std::int64_t actual = 0;
             std::string source;
-            if (!uri && isMeshoptPlaceholder(ctx, i)) continue; // no data: its views are decoded (MeshoptDecoder)
+            if (!uri && isMeshoptFallbackBuffer(ctx, i)) continue; // no data: its views are decoded (MeshoptDecoder)
             if (!uri) {
                 if (!(ctx.isGlb && i == 0 && ctx.hasBin)) {
                     ctx.fail(Kind::Malformed, p + "/uri",

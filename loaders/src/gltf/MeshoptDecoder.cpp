@@ -61,7 +61,7 @@ std::string text(const Context& ctx, const json& o, const char* key, const std::
 
 } // namespace
 
-bool isMeshoptPlaceholder(const Context& ctx, std::size_t index) {
+bool isMeshoptFallbackBuffer(const Context& ctx, std::size_t index) {
     const json& buffers = arrayOf(ctx.doc, "buffers");
     if (index >= buffers.size() || !buffers[index].is_object() || buffers[index].contains("uri")) return false;
     if (ctx.isGlb && index == 0 && ctx.hasBin) return false; // the BIN chunk
@@ -88,7 +88,7 @@ void decodeMeshoptViews(Context& ctx) {
         const json* e = extensionOf(views[i]);
         const std::int64_t parentBuffer = ctx.model.bufferViews[i].buffer;
         if (!e) {
-            if (parentBuffer >= 0 && isMeshoptPlaceholder(ctx, std::size_t(parentBuffer)))
+            if (parentBuffer >= 0 && isMeshoptFallbackBuffer(ctx, std::size_t(parentBuffer)))
                 ctx.fail(Kind::Malformed, vp + "/buffer",
                          "buffer " + std::to_string(parentBuffer) +
                              " is an EXT_meshopt_compression fallback without data, and this bufferView is not compressed");
@@ -104,7 +104,7 @@ void decodeMeshoptViews(Context& ctx) {
         const json* be = std::size_t(buffer) < buffers.size() ? extensionOf(buffers[std::size_t(buffer)]) : nullptr;
         const bool markedFallback = be && be->is_object() && be->contains("fallback") &&
                                     (*be)["fallback"].is_boolean() && (*be)["fallback"].get<bool>();
-        if (isMeshoptPlaceholder(ctx, std::size_t(buffer)) || markedFallback)
+        if (isMeshoptFallbackBuffer(ctx, std::size_t(buffer)) || markedFallback)
             ctx.fail(Kind::Malformed, p + "/buffer",
                      "buffer " + std::to_string(buffer) + " is a fallback buffer, not compressed data");
         const std::int64_t offset = integer(ctx, *e, "byteOffset", p, 0, false, 0);

@@ -12,10 +12,10 @@
 
 namespace tessera::loaders::gltf {
 
-/// True when buffer `index` of the raw JSON is a placeholder for meshopt-compressed
+/// True when buffer `index` of the raw JSON is the extension's fallback for meshopt-compressed
 /// views: it has no uri, is not the GLB's BIN chunk, and is marked
 /// `"fallback": true` or referenced only by bufferViews with the extension.
-bool isMeshoptPlaceholder(const Context& ctx, std::size_t index);
+bool isMeshoptFallbackBuffer(const Context& ctx, std::size_t index);
 
 /// After tinygltf parses: checks each extension object (JSON paths) and decodes
 /// its view; count × byteStride is checked against the limits before allocating.

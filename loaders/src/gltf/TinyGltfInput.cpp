@@ -64,7 +64,7 @@ void rewriteForTinyGltf(Context& ctx) {
     };
     if (ctx.doc.contains("buffers"))
         for (std::size_t i = 0; i < ctx.doc["buffers"].size(); ++i)
-            if (isMeshoptPlaceholder(ctx, i)) {
+            if (isMeshoptFallbackBuffer(ctx, i)) {
                 edit()["buffers"][i]["uri"] = "data:application/octet-stream;base64,AA==";
                 edit()["buffers"][i]["byteLength"] = 1;
             }
