@@ -2,9 +2,9 @@
 // submesh (TRIANGLES, or the LINES / POINTS the IndexBuffer says). Positions and texture coordinates are written as floats
 // with the VertexBuffer's scale and bias applied (glTF has neither); normals and
 // colours as the floats the engine uses. Colours are written only where the
-// engine uses them (unlit, or lit with vertex colour tracking), divided by the
-// baseColorFactor the importer multiplies them with (the material writer makes
-// that factor 1 wherever colours are written). A submesh without an
+// engine uses them (unlit, or lit with vertex colour tracking), and as they are:
+// the material writer makes the baseColorFactor the importer multiplies them
+// with 1 wherever colours are written. A submesh without an
 // Appearance is not drawn in M3G, so it is not written.
 #include "ExportState.h"
 
