@@ -39,6 +39,7 @@ add_library(tessera_loaders
   src/gltf/export/ExportState.cpp
   src/gltf/export/BufferWriter.cpp
   src/gltf/export/NodeWriter.cpp
+  src/gltf/export/AnimationWriter.cpp
   src/gltf/export/MeshWriter.cpp
   src/gltf/export/MaterialWriter.cpp
   src/gltf/export/CameraLightWriter.cpp

@@ -81,3 +81,25 @@ TEST_CASE("KeyframeSequence: setTangents checks its arguments", "[engine][animat
                     std::string("KeyframeSequence::setTangents(): 2 and 3 tangent values for 3 components")});
     CHECK(errorOf([&] { spline.setTangents(2, three, three); }).first == ErrorCode::IndexOutOfBounds);
 }
+
+TEST_CASE("KeyframeSequence: getTangents gives back what setTangents set, 0 before", "[engine][animation]") {
+    KeyframeSequence spline(2, 3, KeyframeSequence::CUBICSPLINE);
+    float in[3] = {9, 9, 9}, out[3] = {9, 9, 9};
+    spline.getTangents(1, in, out);
+    CHECK(std::vector<float>(in, in + 3) == std::vector<float>{0, 0, 0});
+    CHECK(std::vector<float>(out, out + 3) == std::vector<float>{0, 0, 0});
+    const float a[] = {1.5f, -2, 0.25f}, b[] = {-7, 3e-5f, 4};
+    spline.setTangents(1, a, b);
+    spline.getTangents(1, in, out);
+    CHECK(std::vector<float>(in, in + 3) == std::vector<float>(a, a + 3));
+    CHECK(std::vector<float>(out, out + 3) == std::vector<float>(b, b + 3));
+    spline.getTangents(0, in, out); // the other keyframe is untouched
+    CHECK(std::vector<float>(in, in + 3) == std::vector<float>{0, 0, 0});
+
+    KeyframeSequence linear(2, 3, KeyframeSequence::LINEAR);
+    float two[2];
+    CHECK(errorOf([&] { linear.getTangents(0, in, out); }) ==
+          std::pair{ErrorCode::IllegalState, std::string("KeyframeSequence::getTangents(): the sequence is not CUBICSPLINE")});
+    CHECK(errorOf([&] { spline.getTangents(0, two, out); }).first == ErrorCode::IllegalArgument);
+    CHECK(errorOf([&] { spline.getTangents(2, in, out); }).first == ErrorCode::IndexOutOfBounds);
+}

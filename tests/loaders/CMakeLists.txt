@@ -19,6 +19,7 @@ add_executable(loaders_tests
   GltfExtrasTest.cpp
   GltfHostileTest.cpp
   GltfExportTest.cpp
+  GltfExportAnimationTest.cpp
   GltfRoundTripTest.cpp
 )
 # meshoptimizer's encoder builds the EXT_meshopt_compression test files.

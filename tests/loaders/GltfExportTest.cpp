@@ -4,6 +4,7 @@
 // matrices, the TESSERA_m3g blocks (material, node, light, scene), cameras and
 // lights, the .glb layout, refusals naming the object, and the Khronos validator
 // (run when node and the validator are installed, skipped with a warning if not).
+#include "AnimatedScene.h"
 #include "LoaderTestUtil.h"
 
 #include <loaders/GltfExporter.h>
@@ -521,9 +522,12 @@ TEST_CASE("GltfExport: the Khronos validator finds no errors", "[loaders][gltf][
         exportGltf(*s.world, out("validate-rich.gltf"));
         exportGltf(*s.world, out("validate-rich.glb"));
         files = {out("validate-rich.gltf"), out("validate-rich.glb")};
+        AnimatedScene animated;
+        exportGltf(*animated.world, out("validate-animated.gltf"));
+        files.push_back(out("validate-animated.gltf"));
     }
     for (const char* model : {"BoxTextured/glTF/BoxTextured.gltf", "AlphaBlendModeTest/glTF/AlphaBlendModeTest.gltf",
-                              "Cameras/glTF/Cameras.gltf"}) {
+                              "Cameras/glTF/Cameras.gltf", "InterpolationTest/glTF/InterpolationTest.gltf"}) {
         const auto file = sample(model);
         if (file.empty()) continue;
         auto r = importGltf(file);

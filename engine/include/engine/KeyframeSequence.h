@@ -63,6 +63,10 @@ public:
     /// index in range (IndexOutOfBounds), a CUBICSPLINE sequence (IllegalState) and
     /// enough values in both (IllegalArgument).
     void setTangents(int index, std::span<const float> inTangent, std::span<const float> outTangent);
+    /// CUBICSPLINE only: copies keyframe `index`'s in- and out-tangent (as set; 0 until
+    /// then) into `inTangent` and `outTangent`. Expects index in range, a CUBICSPLINE
+    /// sequence and room for getComponentCount() values in both, as setTangents.
+    void getTangents(int index, std::span<float> inTangent, std::span<float> outTangent) const;
 
     /// Keyframes first … last (wrapping past the end when first > last) are used.
     /// Expects both in [0, getKeyframeCount()) (IndexOutOfBounds).
@@ -101,6 +105,8 @@ private:
     float outScale(int k) const noexcept;
     const float* value(int k) const noexcept;
     void updateTangents() const;
+    /// setTangents' and getTangents' argument checks.
+    void checkTangents(const char* call, int index, std::size_t inSize, std::size_t outSize) const;
 
     int numKeyframes_, numComponents_;
     Interpolation interpolation_;

@@ -37,18 +37,28 @@ KeyframeSequence::KeyframeSequence(int numKeyframes, int numComponents, Interpol
     }
 }
 
-void KeyframeSequence::setTangents(int index, std::span<const float> inTangent, std::span<const float> outTangent) {
-    const char* call = "KeyframeSequence::setTangents()";
+void KeyframeSequence::checkTangents(const char* call, int index, std::size_t inSize, std::size_t outSize) const {
     detail::checkIndex(index, numKeyframes_, call);
     if (interpolation_ != CUBICSPLINE)
         raiseError(ErrorCode::IllegalState, detail::concat(call, ": the sequence is not CUBICSPLINE"));
     const std::size_t n = std::size_t(numComponents_);
-    detail::checkArgument(inTangent.size() >= n && outTangent.size() >= n, call,
-                          detail::concat(inTangent.size(), " and ", outTangent.size(), " tangent values for ", n,
-                                         " components"));
+    detail::checkArgument(inSize >= n && outSize >= n, call,
+                          detail::concat(inSize, " and ", outSize, " tangent values for ", n, " components"));
+}
+
+void KeyframeSequence::setTangents(int index, std::span<const float> inTangent, std::span<const float> outTangent) {
+    checkTangents("KeyframeSequence::setTangents()", index, inTangent.size(), outTangent.size());
+    const std::size_t n = std::size_t(numComponents_);
     std::copy_n(inTangent.begin(), n, inTangents_.begin() + std::ptrdiff_t(std::size_t(index) * n));
     std::copy_n(outTangent.begin(), n, outTangents_.begin() + std::ptrdiff_t(std::size_t(index) * n));
     touch();
+}
+
+void KeyframeSequence::getTangents(int index, std::span<float> inTangent, std::span<float> outTangent) const {
+    checkTangents("KeyframeSequence::getTangents()", index, inTangent.size(), outTangent.size());
+    const std::size_t n = std::size_t(numComponents_);
+    std::copy_n(inTangents_.begin() + std::ptrdiff_t(std::size_t(index) * n), n, inTangent.begin());
+    std::copy_n(outTangents_.begin() + std::ptrdiff_t(std::size_t(index) * n), n, outTangent.begin());
 }
 
 void KeyframeSequence::setKeyframe(int index, int time, std::span<const float> value) {

@@ -12,14 +12,27 @@
 // Node mapping: a Group becomes a node with its TRS (the composite matrix when a
 // generic matrix M is set); the Mesh, Camera and Light children at the start of a
 // Group's children (Meshes first, then one Camera, then one Light — the order the
-// importer makes them) that have an identity transform and default node state
-// are folded into that node, so import → export → import keeps the structure.
+// importer makes them) that have an identity transform, default node state and
+// no animation tracks are folded into that node, so import → export → import keeps the structure.
 // Other Meshes, Cameras and Lights become nodes of their own.
 //
+// Animations: each AnimationController driving the written nodes' translation,
+// orientation or scale becomes one glTF animation (its name the controller's),
+// keyframe for keyframe (STEP, LINEAR, SLERP as rotation LINEAR, CUBICSPLINE with
+// its tangents). Its keyframe ticks become seconds by ExportOptions::animations,
+// else through the controller's speed and reference point, world time in
+// milliseconds (M3G's animate(int)). The weight is not written (a glTF animation
+// plays at full weight).
+//
 // Refused with tessera::Error (IllegalArgument, naming the object): Sprite3D,
-// SkinnedMesh, MorphingMesh, animation tracks, GENERIC cameras, 3- or 4-component
-// texture coordinates, 4-component positions, non-finite numbers. I/O failures
-// are tessera::Error with code Io naming the file.
+// SkinnedMesh, MorphingMesh, GENERIC cameras, 3- or 4-component texture
+// coordinates, 4-component positions, non-finite numbers; and the animations glTF
+// cannot play as M3G does: tracks on other properties or objects than a node's
+// translation, orientation and scale, on the World or on a node with a generic
+// matrix, SPLINE and SQUAD, LINEAR orientation (a normalised lerp, not glTF's
+// slerp), SLERP keys more than 180° apart, LOOP, an active interval, speed ≤ 0,
+// keys before world time 0, two tracks of one controller on one property.
+// I/O failures are tessera::Error with code Io naming the file.
 #pragma once
 
 #include <loaders/GltfImporter.h>
@@ -36,11 +49,25 @@ struct ExportOptions {
     /// added by itself (default camera, headlight, implicit ambient), which would
     /// otherwise be written as content and change what a re-import adds.
     std::vector<const Node*> omit;
+
+    /// Controllers whose keyframe ticks are seconds × ticksPerSecond, written first
+    /// as glTF animations in this order: what importGltf() made (exportOptionsFor()
+    /// lists ImportResult::animations), so that after export and import again,
+    /// apply(i, t) poses what it posed before, whatever apply() did to the
+    /// controllers' reference points meanwhile. Controllers not listed follow in the
+    /// order the world reaches them. A controller without tracks on written nodes
+    /// is not written (glTF animations need a channel), which shifts the indices after it.
+    struct Timeline {
+        const AnimationController* controller = nullptr;
+        float ticksPerSecond = 1.0e6f;
+    };
+    std::vector<Timeline> animations;
 };
 
 /// The options that leave out what importGltf() added on its own (the default
-/// camera's holder, the headlight, the implicit ambient light), so that
-/// exporting an imported world and importing it again gives the same world.
+/// camera's holder, the headlight, the implicit ambient light) and keep its
+/// animations' timelines, so that exporting an imported world and importing it
+/// again gives the same world and the same animations.
 ExportOptions exportOptionsFor(const ImportResult& imported);
 
 /// Writes `world` to `file` (.glb: one binary file; anything else: .gltf JSON

@@ -77,6 +77,9 @@ int writeBufferView(State& s, std::span<const std::uint8_t> bytes);
 // Nodes (NodeWriter.cpp): the world's tree into nodes and scenes.
 void writeNodes(State& s, const World& world);
 
+// Animations (AnimationWriter.cpp): the tracks on the written nodes, after writeNodes.
+void writeAnimations(State& s, const World& world);
+
 // Meshes (MeshWriter.cpp): the folded Meshes of one node → a glTF mesh index.
 int writeMesh(State& s, const std::vector<const Mesh*>& meshes);
 

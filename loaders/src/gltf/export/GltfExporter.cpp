@@ -1,11 +1,7 @@
-// exportGltf(): checks the world for what cannot be written (animation tracks
-// anywhere in it), then writes nodes (which pull in meshes, materials, textures,
-// cameras and lights), the root extensions, and the files.
+// exportGltf(): writes nodes (which pull in meshes, materials, textures, cameras
+// and lights), then the animations of those nodes, the root extensions, and the files.
 #include "ExportState.h"
 
-#include <engine/AnimationTrack.h>
-
-#include <functional>
 #include <new>
 
 namespace tessera::loaders {
@@ -21,6 +17,7 @@ ExportOptions exportOptionsFor(const ImportResult& imported) {
                              : camera);
     }
     if (imported.ambient) o.omit.push_back(imported.ambient);
+    for (const auto& a : imported.animations) o.animations.push_back({a.controller.get(), a.ticksPerSecond});
     return o;
 }
 
@@ -30,20 +27,9 @@ void exportOrThrow(const World& world, const std::filesystem::path& file, const 
     using namespace gltf::exporter;
     State s(file, options);
 
-    // Animations are not written yet: refuse rather than drop them silently.
-    std::set<const Object3D*> seen;
-    std::function<void(const Object3D&)> check = [&](const Object3D& o) {
-        if (!seen.insert(&o).second) return;
-        if (auto* n = dynamic_cast<const Node*>(&o); n && s.omit.count(n)) return;
-        if (o.getAnimationTrackCount() > 0)
-            s.fail(describe(o) + " has animation tracks, which the exporter does not write yet");
-        for (const Object3D* r : o.getReferences())
-            if (r) check(*r);
-    };
-    check(world);
-
     s.doc["asset"] = {{"version", "2.0"}, {"generator", "Tessera exportGltf"}};
     writeNodes(s, world);
+    writeAnimations(s, world);
     if (!s.extensionsUsed.empty()) {
         s.doc["extensionsUsed"] = json::array();
         for (const auto& e : s.extensionsUsed) s.doc["extensionsUsed"].push_back(e);

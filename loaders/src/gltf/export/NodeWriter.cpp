@@ -22,8 +22,9 @@ namespace {
 bool isIdentity(const glm::mat4& m) { return m == glm::mat4(1.0f); }
 
 /// Nothing of its own beyond its content: it can ride on its parent's node.
+/// An animated node keeps a node of its own, which its channels target.
 bool foldable(const State& s, const Node& n) {
-    return !s.omit.count(&n) && n.getTranslation() == glm::vec3(0.0f) &&
+    return !s.omit.count(&n) && n.getAnimationTrackCount() == 0 && n.getTranslation() == glm::vec3(0.0f) &&
            n.getOrientationQuat() == glm::quat(1.0f, 0.0f, 0.0f, 0.0f) && n.getScale() == glm::vec3(1.0f) &&
            isIdentity(n.getTransform()) && n.getAlphaFactor() == 1.0f && n.isRenderingEnabled() &&
            n.isPickingEnabled() && n.getScope() == -1 && n.getAlignmentTarget(Node::Z_AXIS) == Node::NONE &&
