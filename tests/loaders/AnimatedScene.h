@@ -7,6 +7,9 @@
 //     SCALE STEP, one component (uniform), keys at 100, 400, 700 ms;
 //     and Group "wrap": TRANSLATION LINEAR over 4 keys whose valid range 2 → 0
 //     wraps (key 2 at 0 ms, 3 at 300, 0 at 600), key 1 outside it.
+//     and MorphingMesh "blob" (body's first child; positions with scale 0.5 and a
+//     bias, two targets moving positions and normals): MORPH_WEIGHTS LINEAR, keys
+//     at 0, 500, 800 ms.
 //   "bounce" (speed 2 ticks per ms, position 0 at world time 100 ms) drives Mesh
 //     "spinner", a direct child of the world: TRANSLATION CUBICSPLINE with
 //     tangents, keys at ticks 0, 400, 1000 (world 100, 300, 600 ms).
@@ -19,6 +22,7 @@
 #include <engine/IndexBuffer.h>
 #include <engine/KeyframeSequence.h>
 #include <engine/Mesh.h>
+#include <engine/MorphingMesh.h>
 #include <engine/VertexArray.h>
 #include <engine/VertexBuffer.h>
 #include <engine/World.h>
@@ -37,6 +41,7 @@ struct AnimatedScene {
     tessera::Ref<tessera::Group> body = std::make_shared<tessera::Group>();
     tessera::Ref<tessera::Group> wrap = std::make_shared<tessera::Group>();
     tessera::Ref<tessera::Mesh> spinner;
+    tessera::Ref<tessera::MorphingMesh> blob;
 
     static tessera::Ref<tessera::Mesh> triangle(const char* name) {
         using namespace tessera;
@@ -78,7 +83,6 @@ struct AnimatedScene {
 
         body->setName("body");
         body->setTranslation(glm::vec3(1, 2, 3));
-        body->addChild(triangle("tri"));
         world->addChild(body);
         track(*body, sequence(KS::LINEAR, 3, {{0, {0, 0, 0}}, {250, {1, 2, 3}}, {1000, {-4, 0.5f, 2}}}, 1000),
               AnimationTrack::TRANSLATION, walk);
@@ -90,6 +94,34 @@ struct AnimatedScene {
               AnimationTrack::ORIENTATION, walk);
         track(*body, sequence(KS::STEP, 1, {{100, {1}}, {400, {2.5f}}, {700, {0.5f}}}, 800), AnimationTrack::SCALE,
               walk);
+
+        auto array = [](std::vector<float> v) {
+            auto a = std::make_shared<VertexArray>(3, 3, VertexArray::FLOAT);
+            a->set(0, 3, std::span<const float>(v));
+            return a;
+        };
+        auto base = std::make_shared<VertexBuffer>();
+        base->setPositions(array({0, 0, 0, 2, 0, 0, 0, 2, 0}), 0.5f, glm::vec3(0, 0, 1));
+        base->setNormals(array({0, 0, 1, 0, 0, 1, 0, 0, 1}));
+        std::vector<Ref<VertexBuffer>> targets;
+        for (const auto& [p, n] : {std::pair{std::vector<float>{0, 0, 2, 2, 0, 0, 0, 2, 0}, std::vector<float>{0, 0, 1, 0, 0, 1, 0, 0, 1}},
+                                   std::pair{std::vector<float>{-1, 0, 0, 3, 1, 0, 0, 4, 0}, std::vector<float>{0, 1, 0, 0, 0, 1, 1, 0, 0}}}) {
+            auto t = std::make_shared<VertexBuffer>();
+            t->setPositions(array(p), 1.0f, glm::vec3(0.0f)); // a target's own scale and bias are ignored
+            t->setNormals(array(n));
+            targets.push_back(t);
+        }
+        blob = std::make_shared<MorphingMesh>(base, targets,
+                                              std::vector<Ref<IndexBuffer>>{std::make_shared<IndexBuffer>(
+                                                  std::vector<std::uint32_t>{0, 1, 2})},
+                                              std::vector<Ref<Appearance>>{std::make_shared<Appearance>()});
+        blob->setName("blob");
+        const float weights[] = {0.25f, 0.0f};
+        blob->setWeights(weights);
+        body->addChild(blob);             // first: folded into body's node, with its weight track
+        body->addChild(triangle("tri")); // a plain Mesh after a morphing one: a node of its own
+        track(*blob, sequence(KS::LINEAR, 2, {{0, {0, 0}}, {500, {1, 0.5f}}, {800, {0, 1.5f}}}, 800),
+              AnimationTrack::MORPH_WEIGHTS, walk);
 
         wrap->setName("wrap");
         world->addChild(wrap);

@@ -11,6 +11,7 @@
 #include <loaders/GltfExporter.h>
 
 #include <engine/Material.h>
+#include <engine/MorphingMesh.h>
 
 #include <nlohmann/json.hpp>
 
@@ -38,8 +39,23 @@ const Node* named(const Node& root, const std::string& name) {
     return nullptr;
 }
 
+/// The first MorphingMesh at or under `root`.
+const MorphingMesh* morphIn(const Node& root) {
+    if (auto* m = dynamic_cast<const MorphingMesh*>(&root)) return m;
+    if (auto* g = dynamic_cast<const Group*>(&root))
+        for (int i = 0; i < g->getChildCount(); ++i)
+            if (const MorphingMesh* m = morphIn(*g->getChild(i))) return m;
+    return nullptr;
+}
+
 void requireSamePose(const Node& a, const Node& b) {
     INFO("node '" << a.getName() << "'");
+    if (auto* m = dynamic_cast<const MorphingMesh*>(&a)) {
+        const MorphingMesh* n = morphIn(b);
+        REQUIRE(n);
+        compareMorph(*m, *n); // weights and targets
+        return;
+    }
     for (int c = 0; c < 3; ++c) {
         CHECK(a.getTranslation()[c] == Approx(b.getTranslation()[c]).margin(1e-5));
         CHECK(a.getScale()[c] == Approx(b.getScale()[c]).margin(1e-5));
@@ -83,7 +99,7 @@ TEST_CASE("GltfExportAnimation: an engine-built scene plays the same after expor
             const AnimationController* controller;
             std::vector<const char*> nodes;
         };
-        const Played played[] = {{s.walk.get(), {"body", "wrap"}}, {s.bounce.get(), {"spinner"}}};
+        const Played played[] = {{s.walk.get(), {"body", "wrap", "blob"}}, {s.bounce.get(), {"spinner"}}};
         for (std::size_t i = 0; i < 2; ++i)
             for (int ms : {-50, 0, 37, 100, 101, 250, 300, 333, 399, 400, 450, 600, 750, 899, 999, 1000, 5000}) {
                 INFO("animation " << i << " at " << ms << " ms");
@@ -114,15 +130,19 @@ TEST_CASE("GltfExportAnimation: what is written — samplers, paths, times in se
     for (const auto& c : walk["channels"]) paths.push_back(c["target"]["path"]);
     for (const auto& sm : walk["samplers"]) modes.push_back(sm["interpolation"]);
     // A node's tracks in the engine's order (by property), then the next node's.
-    CHECK(paths == std::vector<std::string>{"rotation", "scale", "translation", "translation"});
-    CHECK(modes == std::vector<std::string>{"LINEAR", "STEP", "LINEAR", "LINEAR"}); // SLERP is rotation LINEAR
+    CHECK(paths == std::vector<std::string>{"rotation", "scale", "translation", "weights", "translation"});
+    CHECK(modes == std::vector<std::string>{"LINEAR", "STEP", "LINEAR", "LINEAR", "LINEAR"}); // SLERP: rotation LINEAR
     // Times: the scale's keys at 100, 400, 700 ms; the wrapped range's 2, 3, 0 at 0, 300, 600 ms.
     const json& scaleInput = doc["accessors"][walk["samplers"][1]["input"].get<int>()];
     CHECK(scaleInput["count"] == 3);
     CHECK(scaleInput["min"][0].get<float>() == 0.1f);
     CHECK(scaleInput["max"][0].get<float>() == 0.7f);
     CHECK(doc["accessors"][walk["samplers"][1]["output"].get<int>()]["type"] == "VEC3"); // uniform → three
-    const json& wrapInput = doc["accessors"][walk["samplers"][3]["input"].get<int>()];
+    // The weights: one scalar per target and key, on the node "blob" is folded into (body's).
+    CHECK(walk["channels"][3]["target"]["node"] == walk["channels"][0]["target"]["node"]);
+    CHECK(doc["accessors"][walk["samplers"][3]["output"].get<int>()]["count"] == 6);
+    CHECK(doc["accessors"][walk["samplers"][3]["output"].get<int>()]["type"] == "SCALAR");
+    const json& wrapInput = doc["accessors"][walk["samplers"][4]["input"].get<int>()];
     CHECK(wrapInput["count"] == 3);
     CHECK(wrapInput["max"][0].get<float>() == 0.6f);
     const json& bounce = doc["animations"][1];
@@ -140,6 +160,9 @@ TEST_CASE("GltfExportAnimation: the corpus's animated files play the same after 
         "khronos-sample-assets/AnimatedCube/glTF/AnimatedCube.gltf",
         "khronos-sample-assets/AnimatedTriangle/glTF/AnimatedTriangle.gltf",
         "khronos-sample-assets/InterpolationTest/glTF/InterpolationTest.gltf",
+        "khronos-sample-assets/AnimatedMorphCube/glTF/AnimatedMorphCube.gltf",
+        "khronos-sample-assets/AnimatedMorphSphere/glTF/AnimatedMorphSphere.gltf",
+        "khronos-sample-assets/SimpleMorph/glTF/SimpleMorph.gltf",
         "khronos-asset-generator/Positive/Animation_Node/Animation_Node_00.gltf",
         "khronos-asset-generator/Positive/Animation_Node/Animation_Node_03.gltf",
         "khronos-asset-generator/Positive/Animation_Node/Animation_Node_05.gltf",
@@ -253,6 +276,29 @@ TEST_CASE("GltfExportAnimation: what glTF cannot play as M3G does is refused, na
         t.track(*t.world, AnimatedScene::sequence(KS::STEP, 3, {{0, {1, 0, 0}}}, 1), AnimationTrack::TRANSLATION,
                 t.walk);
         CHECK_THAT(refusal(*t.world), Catch::Contains("World 'all'"));
+    }
+    SECTION("weights for another number of morph targets") {
+        AnimatedScene s;
+        s.blob->removeAnimationTrack(s.blob->getAnimationTrack(0).get()); // the engine keeps one size per mesh
+        s.track(*s.blob, AnimatedScene::sequence(KS::STEP, 3, {{0, {1, 0, 0}}}, 1), AnimationTrack::MORPH_WEIGHTS,
+                s.bounce);
+        CHECK_THAT(refusal(*s.world),
+                   Catch::Contains("MorphingMesh 'blob'") && Catch::Contains("3 components for 2 morph targets"));
+    }
+    SECTION("a morph target moving colours (glTF's targets are written with POSITION and NORMAL)") {
+        AnimatedScene s;
+        auto colors = [](float v) {
+            auto a = std::make_shared<VertexArray>(3, 3, VertexArray::FLOAT);
+            const float c[] = {v, v, v, v, v, v, v, v, v};
+            a->set(0, 3, std::span<const float>(c));
+            return a;
+        };
+        s.blob->getVertexBuffer()->setColors(colors(0.2f));
+        for (int i = 0; i < s.blob->getMorphTargetCount(); ++i) s.blob->getMorphTarget(i)->setColors(colors(0.2f));
+        REQUIRE_NOTHROW(exportGltf(*s.world, out("same-colours.gltf"))); // equal values: nothing moves
+        s.blob->getMorphTarget(1)->setColors(colors(0.9f));
+        CHECK_THAT(refusal(*s.world),
+                   Catch::Contains("MorphingMesh 'blob': morph target 1 moves colours or texture coordinates"));
     }
     SECTION("a track without a controller does nothing and is not written") {
         AnimatedScene s;

@@ -1,5 +1,5 @@
 // GltfRoundTrip: importGltf → exportGltf → importGltf gives the same scene, for
-// plain glTF content (Khronos samples and tests/loaders/data): the same nodes
+// plain glTF content (Khronos samples, one with morph targets, and tests/loaders/data): the same nodes
 // (names, transforms), vertex and index data, materials, textures (pixels and
 // filters), cameras and lights, and the same 128×128 picture pixel for pixel.
 // Also written as .glb. Corpus files are skipped with a warning when absent.
@@ -57,7 +57,8 @@ TEST_CASE("GltfRoundTrip: Khronos sample models, .gltf and .glb", "[loaders][glt
                               "OrientationTest/glTF/OrientationTest.gltf",
                               "TextureSettingsTest/glTF/TextureSettingsTest.gltf",
                               "VertexColorTest/glTF/VertexColorTest.gltf",
-                              "AlphaBlendModeTest/glTF/AlphaBlendModeTest.gltf"}) {
+                              "AlphaBlendModeTest/glTF/AlphaBlendModeTest.gltf",
+                              "MorphPrimitivesTest/glTF/MorphPrimitivesTest.gltf"}) {
         const auto file = sample(model);
         if (file.empty()) continue;
         roundTrip(file, "out.gltf");

@@ -9,6 +9,7 @@
 #include <engine/Group.h>
 #include <engine/Light.h>
 #include <engine/Mesh.h>
+#include <engine/MorphingMesh.h>
 #include <engine/World.h>
 
 #include <catch2/catch.hpp>
@@ -95,7 +96,32 @@ inline void compareAppearance(const tessera::Appearance* a, const tessera::Appea
     }
 }
 
+/// The floats of `x` and `y` within `margin` of each other, element by element.
+inline void requireClose(const std::vector<float>& x, const std::vector<float>& y, double margin) {
+    REQUIRE(x.size() == y.size());
+    for (std::size_t i = 0; i < x.size(); ++i) CHECK(x[i] == Approx(y[i]).margin(margin));
+}
+
+/// Morph targets as the engine uses them (the base's scale and bias on the target's
+/// positions, M3G's blend) and the weights, within 1e-5: the exporter writes
+/// displacements T − B, which the importer adds back to B, a rounding each way.
+inline void compareMorph(const tessera::MorphingMesh& a, const tessera::MorphingMesh& b) {
+    REQUIRE(a.getMorphTargetCount() == b.getMorphTargetCount());
+    requireClose(a.getWeights(), b.getWeights(), 1e-6);
+    const auto &ba = *a.getVertexBuffer(), &bb = *b.getVertexBuffer();
+    for (int t = 0; t < a.getMorphTargetCount(); ++t) {
+        INFO("morph target " << t);
+        const auto &ta = *a.getMorphTarget(t), &tb = *b.getMorphTarget(t);
+        requireClose(usedValues(ta.getPositions().get(), ba.getPositionScale(), ba.getPositionBias()),
+                     usedValues(tb.getPositions().get(), bb.getPositionScale(), bb.getPositionBias()), 1e-5);
+        requireClose(usedValues(ta.getNormals().get(), 1.0f, glm::vec3(0.0f)),
+                     usedValues(tb.getNormals().get(), 1.0f, glm::vec3(0.0f)), 1e-5);
+    }
+}
+
 inline void compareMesh(const tessera::Mesh& a, const tessera::Mesh& b) {
+    if (auto* m = dynamic_cast<const tessera::MorphingMesh*>(&a))
+        compareMorph(*m, dynamic_cast<const tessera::MorphingMesh&>(b));
     const auto& va = *a.getVertexBuffer();
     const auto& vb = *b.getVertexBuffer();
     CHECK(va.getVertexCount() == vb.getVertexCount());

@@ -14,10 +14,12 @@
 // Group's children (Meshes first, then one Camera, then one Light — the order the
 // importer makes them) that have an identity transform, default node state and
 // no animation tracks are folded into that node, so import → export → import keeps the structure.
-// Other Meshes, Cameras and Lights become nodes of their own.
+// Other Meshes, Cameras and Lights become nodes of their own. A MorphingMesh is
+// a mesh with morph targets (POSITION and NORMAL displacements) and its weights;
+// it folds only with MorphingMeshes of as many targets and the same weights.
 //
 // Animations: each AnimationController driving the written nodes' translation,
-// orientation or scale becomes one glTF animation (its name the controller's),
+// orientation or scale, or MorphingMeshes' weights, becomes one glTF animation (its name the controller's),
 // keyframe for keyframe (STEP, LINEAR, SLERP as rotation LINEAR, CUBICSPLINE with
 // its tangents). Its keyframe ticks become seconds by ExportOptions::animations,
 // else through the controller's speed and reference point, world time in
@@ -25,10 +27,10 @@
 // plays at full weight).
 //
 // Refused with tessera::Error (IllegalArgument, naming the object): Sprite3D,
-// SkinnedMesh, MorphingMesh, GENERIC cameras, 3- or 4-component texture
+// SkinnedMesh, morph targets that move colours or texture coordinates, GENERIC cameras, 3- or 4-component texture
 // coordinates, 4-component positions, non-finite numbers; and the animations glTF
 // cannot play as M3G does: tracks on other properties or objects than a node's
-// translation, orientation and scale, on the World or on a node with a generic
+// translation, orientation and scale and a MorphingMesh's weights, on the World or on a node with a generic
 // matrix, SPLINE and SQUAD, LINEAR orientation (a normalised lerp, not glTF's
 // slerp), SLERP keys more than 180° apart, LOOP, an active interval, speed ≤ 0,
 // keys before world time 0, two tracks of one controller on one property.

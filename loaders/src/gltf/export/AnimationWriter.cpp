@@ -3,8 +3,9 @@
 // the tracks of one controller are). What glTF can say is written exactly; what it
 // cannot is refused by name rather than approximated:
 // * properties: a node's TRANSLATION, ORIENTATION and SCALE (a 1-component SCALE
-//   as three equal ones); not on a node with a generic matrix (glTF animates TRS
-//   only) nor on the World itself;
+//   as three equal ones; not on a node with a generic matrix, as glTF animates TRS
+//   only, nor on the World itself) and a MorphingMesh's MORPH_WEIGHTS (one weight
+//   per target; the channel targets the node the mesh is written on);
 // * interpolation: STEP → STEP, LINEAR → LINEAR (not for ORIENTATION: M3G's is a
 //   normalised lerp, glTF's a slerp), SLERP → LINEAR on rotation (glTF's slerp
 //   takes the shorter arc, so consecutive keys must not be more than 180° apart),
@@ -26,6 +27,7 @@
 #include <engine/AnimationController.h>
 #include <engine/AnimationTrack.h>
 #include <engine/KeyframeSequence.h>
+#include <engine/MorphingMesh.h>
 #include <engine/World.h>
 
 #include <algorithm>
@@ -42,6 +44,7 @@ const char* pathOf(int property) {
     case P::TRANSLATION: return "translation";
     case P::ORIENTATION: return "rotation";
     case P::SCALE: return "scale";
+    case P::MORPH_WEIGHTS: return "weights";
     default: return nullptr;
     }
 }
@@ -65,7 +68,8 @@ struct Timeline {
 };
 
 struct Channel {
-    const Node* node;
+    int node; ///< the glTF node: a folded MorphingMesh's is its parent's
+    const Node* object;
     const AnimationTrack* track;
 };
 
@@ -121,18 +125,28 @@ private:
             const int property = track.getTargetProperty();
             const std::string what = describe(o) + " has an animation track on " +
                                      AnimationTrack::propertyName(property);
-            if (!node || !pathOf(property))
-                s.fail(what + "; the exporter writes the translation, orientation and scale of nodes only");
+            const auto* morph = dynamic_cast<const MorphingMesh*>(node);
+            if (!node || !pathOf(property) || (property == P::MORPH_WEIGHTS && !morph))
+                s.fail(what + "; the exporter writes the translation, orientation and scale of nodes and the "
+                              "weights of MorphingMeshes only");
             if (&o == &world) s.fail(what + "; glTF cannot animate the World itself (its scene)");
             if (!s.nodeIndex.count(node)) s.fail(what + " but is not in the written tree");
-            if (node->getTransform() != glm::mat4(1.0f))
+            if (property != P::MORPH_WEIGHTS && node->getTransform() != glm::mat4(1.0f))
                 s.fail(what + " and a generic matrix; glTF animates only nodes without a matrix");
+            if (morph && track.getKeyframeSequence()->getComponentCount() != morph->getMorphTargetCount())
+                s.fail(what + " of " + std::to_string(track.getKeyframeSequence()->getComponentCount()) +
+                       " components for " + std::to_string(morph->getMorphTargetCount()) + " morph targets");
             Animation& a = animationOf(*track.getController(), what);
+            const int target = s.nodeIndex.at(node);
+            bool written = false; // the MorphingMeshes folded into one node share their weight tracks
             for (const Channel& c : a.channels)
-                if (c.node == node && c.track->getTargetProperty() == property)
-                    s.fail(what + " twice under " + describe(*track.getController()) +
-                           "; a glTF animation has one channel per node and property");
-            a.channels.push_back({node, &track});
+                if (c.node == target && c.track->getTargetProperty() == property) {
+                    if (c.track != &track)
+                        s.fail(what + " twice under " + describe(*track.getController()) +
+                               "; a glTF animation has one channel per node and property");
+                    written = true;
+                }
+            if (!written) a.channels.push_back({target, node, &track});
         }
         for (const Object3D* r : o.getReferences())
             if (r) collect(*r);
@@ -164,9 +178,9 @@ private:
             const KeyframeSequence& seq = *c.track->getKeyframeSequence();
             const int property = c.track->getTargetProperty();
             auto [it, added] = samplerOf.emplace(std::make_pair(&seq, property), int(samplers.size()));
-            if (added) samplers.push_back(sampler(a.timeline, seq, property, describe(*c.node)));
-            channels.push_back({{"sampler", it->second},
-                                {"target", {{"node", s.nodeIndex.at(c.node)}, {"path", pathOf(property)}}}});
+            if (added) samplers.push_back(sampler(a.timeline, seq, property, describe(*c.object)));
+            channels.push_back(
+                {{"sampler", it->second}, {"target", {{"node", c.node}, {"path", pathOf(property)}}}});
         }
         anim["samplers"] = std::move(samplers);
         anim["channels"] = std::move(channels);
@@ -249,7 +263,8 @@ private:
         for (float x : values)
             if (!std::isfinite(x)) s.fail(who + ": a value or tangent is not finite");
         const int input = writeFloatAccessor(s, times, 1, true, 0);
-        const int output = writeFloatAccessor(s, values, width, false, 0);
+        // Weights: one scalar per target and keyframe element (glTF's layout).
+        const int output = writeFloatAccessor(s, values, property == P::MORPH_WEIGHTS ? 1 : width, false, 0);
         return {{"input", input}, {"output", output}, {"interpolation", interpolation}};
     }
 };

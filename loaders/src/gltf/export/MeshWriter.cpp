@@ -1,5 +1,7 @@
 // Meshes: the Meshes folded into one node → one glTF mesh, a primitive per
-// submesh (TRIANGLES, or the LINES / POINTS the IndexBuffer says). Positions and texture coordinates are written as floats
+// submesh (TRIANGLES, or the LINES / POINTS the IndexBuffer says); a
+// MorphingMesh's targets as each primitive's morph targets and its weights as the
+// mesh's. Positions and texture coordinates are written as floats
 // with the VertexBuffer's scale and bias applied (glTF has neither); normals and
 // colours as the floats the engine uses. Colours are written only where the
 // engine uses them (unlit, or lit with vertex colour tracking), and as they are:
@@ -7,6 +9,8 @@
 // with 1 wherever colours are written. A submesh without an
 // Appearance is not drawn in M3G, so it is not written.
 #include "ExportState.h"
+
+#include <engine/MorphingMesh.h>
 
 #include <glm/gtc/matrix_access.hpp>
 
@@ -42,6 +46,48 @@ int cached(State& s, const std::string& k, const std::function<int()>& make) {
     return index;
 }
 
+bool sameArray(const VertexArray* a, const VertexArray* b) {
+    return a == b || (a && b && a->getComponentCount() == b->getComponentCount() && a->toFloats() == b->toFloats());
+}
+
+/// A MorphingMesh's targets as glTF's displacements of the base: POSITION (the
+/// engine blends raw values and then applies the base's scale and bias, so the
+/// displacement is scale · (T − B)) and NORMAL (T − B, when the base has normals
+/// and some differ). The importer reads only those two, so a target whose colours
+/// or texture coordinates differ from the base's is refused.
+json morphTargets(State& s, const MorphingMesh& mesh) {
+    const VertexBuffer& base = *mesh.getVertexBuffer();
+    const float scale = base.getPositionScale();
+    const glm::vec3 none(0.0f);
+    const std::vector<float> basePositions = scaled(*base.getPositions(), 3, 1.0f, none);
+    json targets = json::array();
+    for (int t = 0; t < mesh.getMorphTargetCount(); ++t) {
+        const VertexBuffer& target = *mesh.getMorphTarget(t);
+        const std::string who = describe(mesh) + ": morph target " + std::to_string(t);
+        bool moves = !sameArray(base.getColors().get(), target.getColors().get());
+        for (int unit = 0; unit < VertexBuffer::MAX_TEXTURE_UNITS; ++unit)
+            moves = moves || !sameArray(base.getTexCoords(unit).get(), target.getTexCoords(unit).get());
+        if (moves)
+            s.fail(who + " moves colours or texture coordinates; glTF morph targets are written with POSITION "
+                         "and NORMAL only");
+        json out = json::object();
+        out["POSITION"] = cached(s, key("MP", &target, scale, none), [&] {
+            std::vector<float> d = scaled(*target.getPositions(), 3, 1.0f, none);
+            for (std::size_t i = 0; i < d.size(); ++i) d[i] = scale * (d[i] - basePositions[i]);
+            return writeFloatAccessor(s, d, 3, true, 34962);
+        });
+        if (const VertexArray* n = base.getNormals().get(); n && !sameArray(n, target.getNormals().get()))
+            out["NORMAL"] = cached(s, key("MN", &target, 1.0f, none), [&] {
+                std::vector<float> d = target.getNormals()->toFloats();
+                const std::vector<float> b = n->toFloats();
+                for (std::size_t i = 0; i < d.size(); ++i) d[i] -= b[i];
+                return writeFloatAccessor(s, d, 3, false, 34962);
+            });
+        targets.push_back(std::move(out));
+    }
+    return targets;
+}
+
 } // namespace
 
 int writeMesh(State& s, const std::vector<const Mesh*>& meshes) {
@@ -49,6 +95,8 @@ int writeMesh(State& s, const std::vector<const Mesh*>& meshes) {
     for (const Mesh* mesh : meshes) {
         const VertexBuffer& vb = *mesh->getVertexBuffer();
         const std::string who = describe(*mesh);
+        const auto* morph = dynamic_cast<const MorphingMesh*>(mesh);
+        const json targets = morph ? morphTargets(s, *morph) : json();
         const bool flip = glm::determinant(mesh->getWorldTransform()) < 0.0f;
         const VertexArray* positions = vb.getPositions().get();
         if (!positions) s.fail(who + " has no positions");
@@ -95,12 +143,16 @@ int writeMesh(State& s, const std::vector<const Mesh*>& meshes) {
             // glTF modes: POINTS 0, LINES 1, TRIANGLES 4 (the default, left out).
             if (ib->getPrimitiveType() == IndexBuffer::LINES) prim["mode"] = 1;
             else if (ib->getPrimitiveType() == IndexBuffer::POINTS) prim["mode"] = 0;
+            if (morph) prim["targets"] = targets;
             primitives.push_back(std::move(prim));
         }
     }
     if (primitives.empty()) return -1;
     json m = {{"primitives", std::move(primitives)}};
     if (!meshes.front()->getName().empty()) m["name"] = meshes.front()->getName();
+    // The folded MorphingMeshes of a node share their weights (NodeWriter folds only those).
+    if (auto* morph = dynamic_cast<const MorphingMesh*>(meshes.front()))
+        m["weights"] = numbers(morph->getWeights(), describe(*morph) + "'s weights");
     return s.appendUnique("meshes", std::move(m));
 }
 

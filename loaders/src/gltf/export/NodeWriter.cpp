@@ -6,6 +6,7 @@
 // importer does when it makes one Group per glTF node (SceneBuilder.cpp).
 #include "ExportState.h"
 
+#include <engine/AnimationTrack.h>
 #include <engine/Group.h>
 #include <engine/MorphingMesh.h>
 #include <engine/SkinnedMesh.h>
@@ -21,14 +22,44 @@ namespace {
 
 bool isIdentity(const glm::mat4& m) { return m == glm::mat4(1.0f); }
 
-/// Nothing of its own beyond its content: it can ride on its parent's node.
-/// An animated node keeps a node of its own, which its channels target.
+bool onlyWeightTracks(const Node& n) {
+    for (int i = 0; i < n.getAnimationTrackCount(); ++i)
+        if (n.getAnimationTrack(i)->getTargetProperty() != AnimationTrack::MORPH_WEIGHTS) return false;
+    return true;
+}
+
+/// Nothing of its own beyond its content: it can ride on its parent's node. A node
+/// with transform tracks keeps a node of its own, which its channels target; a
+/// MorphingMesh's weight tracks target the node its mesh is on, so they may fold.
 bool foldable(const State& s, const Node& n) {
-    return !s.omit.count(&n) && n.getAnimationTrackCount() == 0 && n.getTranslation() == glm::vec3(0.0f) &&
+    const bool tracksFold = dynamic_cast<const MorphingMesh*>(&n) ? onlyWeightTracks(n)
+                                                                    : n.getAnimationTrackCount() == 0;
+    return !s.omit.count(&n) && tracksFold && n.getTranslation() == glm::vec3(0.0f) &&
            n.getOrientationQuat() == glm::quat(1.0f, 0.0f, 0.0f, 0.0f) && n.getScale() == glm::vec3(1.0f) &&
            isIdentity(n.getTransform()) && n.getAlphaFactor() == 1.0f && n.isRenderingEnabled() &&
            n.isPickingEnabled() && n.getScope() == -1 && n.getAlignmentTarget(Node::Z_AXIS) == Node::NONE &&
            n.getAlignmentTarget(Node::Y_AXIS) == Node::NONE;
+}
+
+bool sameTracks(const Node& a, const Node& b) {
+    if (a.getAnimationTrackCount() != b.getAnimationTrackCount()) return false;
+    for (int i = 0; i < a.getAnimationTrackCount(); ++i)
+        if (a.getAnimationTrack(i) != b.getAnimationTrack(i)) return false;
+    return true;
+}
+
+/// Whether Mesh child `c` can join `meshes` in its parent's glTF mesh: glTF gives
+/// every primitive of a mesh the same morph targets and one set of weights, so
+/// plain Meshes fold with plain ones, MorphingMeshes with MorphingMeshes of as many
+/// targets, the same weights and the same weight tracks.
+bool foldsInto(const State& s, const Node& c, const std::vector<const Mesh*>& meshes) {
+    if ((typeid(c) != typeid(Mesh) && typeid(c) != typeid(MorphingMesh)) || !foldable(s, c)) return false;
+    if (meshes.empty()) return true;
+    const auto* morph = dynamic_cast<const MorphingMesh*>(&c);
+    const auto* first = dynamic_cast<const MorphingMesh*>(meshes.front());
+    if (!morph || !first) return !morph && !first;
+    return morph->getMorphTargetCount() == first->getMorphTargetCount() &&
+           morph->getWeights() == first->getWeights() && sameTracks(*morph, *first);
 }
 
 void refuseUnsupported(const State& s, const Node& n) {
@@ -36,8 +67,6 @@ void refuseUnsupported(const State& s, const Node& n) {
         s.fail(describe(n) + ": glTF has no sprites (Sprite3D cannot be written)");
     if (dynamic_cast<const SkinnedMesh*>(&n))
         s.fail(describe(n) + ": skinned meshes are not written yet");
-    if (dynamic_cast<const MorphingMesh*>(&n))
-        s.fail(describe(n) + ": morphing meshes are not written yet");
     if (dynamic_cast<const World*>(&n))
         s.fail(describe(n) + ": a World inside a World cannot be written");
 }
@@ -84,7 +113,7 @@ int writeNode(State& s, const Node& n) {
         std::vector<const Mesh*> meshes;
         for (; i < children.size(); ++i) {
             const Node& c = *children[i];
-            if (typeid(c) != typeid(Mesh) || !foldable(s, c)) break;
+            if (!foldsInto(s, c, meshes)) break;
             meshes.push_back(static_cast<const Mesh*>(&c));
             s.nodeIndex[&c] = index;
         }
