@@ -119,14 +119,17 @@ int writeNode(State& s, const Node& n) {
         }
         if (!meshes.empty())
             if (int m = writeMesh(s, meshes); m >= 0) out["mesh"] = m;
-        if (i < children.size() && typeid(*children[i]) == typeid(Camera) && foldable(s, *children[i])) {
-            const auto& camera = static_cast<const Camera&>(*children[i]);
+        // typeid of a plain pointer: clang warns of an operand with side effects (operator*).
+        const Node* next = i < children.size() ? children[i].get() : nullptr;
+        if (next && typeid(*next) == typeid(Camera) && foldable(s, *next)) {
+            const auto& camera = static_cast<const Camera&>(*next);
             out["camera"] = writeCamera(s, camera);
             s.cameraOrder.push_back(&camera);
             s.nodeIndex[&camera] = index;
             ++i;
         }
-        if (i < children.size() && typeid(*children[i]) == typeid(Light) && foldable(s, *children[i])) {
+        next = i < children.size() ? children[i].get() : nullptr;
+        if (next && typeid(*next) == typeid(Light) && foldable(s, *next)) {
             addLight(s, out, static_cast<const Light&>(*children[i]));
             s.nodeIndex[children[i].get()] = index;
             ++i;
