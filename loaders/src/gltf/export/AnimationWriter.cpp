@@ -133,7 +133,8 @@ private:
             if (!s.nodeIndex.count(node)) s.fail(what + " but is not in the written tree");
             if (property != P::MORPH_WEIGHTS && node->getTransform() != glm::mat4(1.0f))
                 s.fail(what + " and a generic matrix; glTF animates only nodes without a matrix");
-            if (morph && track.getKeyframeSequence()->getComponentCount() != morph->getMorphTargetCount())
+            if (property == P::MORPH_WEIGHTS &&
+                track.getKeyframeSequence()->getComponentCount() != morph->getMorphTargetCount())
                 s.fail(what + " of " + std::to_string(track.getKeyframeSequence()->getComponentCount()) +
                        " components for " + std::to_string(morph->getMorphTargetCount()) + " morph targets");
             Animation& a = animationOf(*track.getController(), what);

@@ -84,7 +84,7 @@ std::string describe(const Object3D& object) {
         }
     }
     if (simple.empty()) simple = type;
-    return simple + " '" + object.getName() + "'";
+    return simple + (object.getName().empty() ? std::string(" (unnamed)") : " '" + object.getName() + "'");
 }
 
 } // namespace tessera::loaders::gltf::exporter
