@@ -9,6 +9,7 @@
 #include "LoaderTestUtil.h"
 #include "RenderCompare.h"
 
+#include <loaders/GltfExporter.h>
 #include <loaders/ImageIO.h>
 
 #include <nlohmann/json.hpp>
@@ -272,6 +273,11 @@ TEST_CASE("GltfHostile: a 2000-deep chain is refused by maxNodeDepth, loads when
         g3d.render(*r.world);
         g3d.releaseTarget();
         CHECK(coveredPixels(*image) > 0);
+        // Written back and read again: the writer copes with the depth too, under ASan.
+        const auto file = std::filesystem::path(TESSERA_LOADERS_TEST_OUTPUT) / "hostile-chain.glb";
+        tessera::loaders::exportGltf(*r.world, file, tessera::loaders::exportOptionsFor(r));
+        const auto back = tessera::loaders::importGltf(file, o);
+        CHECK(collect(*back.world).meshes.size() == 1);
     }
 }
 

@@ -113,12 +113,26 @@ private:
         return nullptr;
     }
 
-    /// Every object reachable from the world (not through omitted nodes): its tracks
-    /// become channels of their controller's animation, or are refused.
-    void collect(const Object3D& o) {
-        if (!seen.insert(&o).second) return;
-        const auto* node = dynamic_cast<const Node*>(&o);
-        if (node && s.omit.count(node)) return;
+    /// Every object reachable from the world (not through omitted nodes), depth first
+    /// in reference order: its tracks become channels of their controller's animation,
+    /// or are refused. A loop over an explicit stack: the importer accepts hierarchies
+    /// 1024 deep (and more when asked), too deep for a recursion through references.
+    void collect(const Object3D& root) {
+        std::vector<const Object3D*> pending{&root};
+        while (!pending.empty()) {
+            const Object3D& o = *pending.back();
+            pending.pop_back();
+            if (!seen.insert(&o).second) continue;
+            const auto* node = dynamic_cast<const Node*>(&o);
+            if (node && s.omit.count(node)) continue;
+            collectTracks(o, node);
+            const std::vector<Object3D*> refs = o.getReferences();
+            for (auto r = refs.rbegin(); r != refs.rend(); ++r)
+                if (*r) pending.push_back(*r);
+        }
+    }
+
+    void collectTracks(const Object3D& o, const Node* node) {
         for (int i = 0; i < o.getAnimationTrackCount(); ++i) {
             const AnimationTrack& track = *o.getAnimationTrack(i);
             if (!track.getController()) continue;
@@ -149,8 +163,6 @@ private:
                 }
             if (!written) a.channels.push_back({target, node, &track});
         }
-        for (const Object3D* r : o.getReferences())
-            if (r) collect(*r);
     }
 
     Animation& animationOf(const AnimationController& c, const std::string& what) {
