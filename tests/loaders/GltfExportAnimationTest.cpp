@@ -25,11 +25,7 @@ using json = nlohmann::json;
 
 namespace {
 
-fs::path out(const std::string& name) {
-    const fs::path dir = fs::path(TESSERA_LOADERS_TEST_OUTPUT) / "export-animation";
-    fs::create_directories(dir);
-    return dir / name;
-}
+fs::path out(const std::string& name) { return outputFile("export-animation", name); }
 
 const Node* named(const Node& root, const std::string& name) {
     if (root.getName() == name) return &root;

@@ -29,11 +29,7 @@ using json = nlohmann::json;
 
 namespace {
 
-fs::path out(const std::string& name) {
-    const fs::path dir = fs::path(TESSERA_LOADERS_TEST_OUTPUT) / "export";
-    fs::create_directories(dir);
-    return dir / name;
-}
+fs::path out(const std::string& name) { return outputFile("export", name); }
 
 std::vector<std::uint8_t> bytesOf(const fs::path& p) {
     std::ifstream in(p, std::ios::binary);

@@ -21,16 +21,10 @@ namespace fs = std::filesystem;
 
 namespace {
 
-fs::path outputDir(const std::string& sub) {
-    const fs::path dir = fs::path(TESSERA_LOADERS_TEST_OUTPUT) / "roundtrip" / sub;
-    fs::create_directories(dir);
-    return dir;
-}
-
 void roundTrip(const fs::path& source, const std::string& outName) {
     INFO("source " << source.string() << " → " << outName);
     auto first = importGltf(source);
-    const fs::path out = outputDir(source.stem().string()) / outName;
+    const fs::path out = outputFile("roundtrip/" + source.stem().string(), outName);
     exportGltf(*first.world, out, exportOptionsFor(first));
     auto second = importGltf(out);
 
@@ -206,7 +200,7 @@ TEST_CASE("GltfRoundTrip: an engine-built scene through the default mapping", "[
     ambient->setName("ambient");
     world->addChild(ambient);
 
-    const fs::path file = outputDir("engine-built") / "scene.gltf";
+    const fs::path file = outputFile("roundtrip/engine-built", "scene.gltf");
     ExportOptions options;
     options.omit = {ambient.get()};
     exportGltf(*world, file, options);

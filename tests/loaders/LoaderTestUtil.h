@@ -1,4 +1,4 @@
-// Helpers shared by the loader tests: paths to the corpus and test data, a
+// Helpers shared by the loader tests: paths to the corpus, test data and output, a
 // depth-first walk of an imported World collecting meshes, cameras and lights, and
 // the two import checks the feature tests make.
 #pragma once
@@ -21,6 +21,13 @@ namespace loaders_test {
 inline std::filesystem::path corpus() { return TESSERA_GLTF_CORPUS_DIR; }
 inline std::filesystem::path data(const std::string& name) {
     return std::filesystem::path(TESSERA_LOADERS_TEST_DATA) / name;
+}
+/// tests/loaders/output/<folder>/<name> (the folder made if need be): where a test
+/// writes what it exports.
+inline std::filesystem::path outputFile(const std::string& folder, const std::string& name) {
+    const auto dir = std::filesystem::path(TESSERA_LOADERS_TEST_OUTPUT) / folder;
+    std::filesystem::create_directories(dir);
+    return dir / name;
 }
 /// A Khronos sample model, or an empty path (and a warning) when the corpus is absent.
 inline std::filesystem::path sample(const std::string& relative) {

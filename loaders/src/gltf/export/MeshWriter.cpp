@@ -71,13 +71,15 @@ json morphTargets(State& s, const MorphingMesh& mesh) {
             s.fail(who + " moves colours or texture coordinates; glTF morph targets are written with POSITION "
                          "and NORMAL only");
         json out = json::object();
-        out["POSITION"] = cached(s, key("MP", &target, scale, none), [&] {
+        // Keyed on the base too: a displacement depends on both.
+        const std::string positionKey = key("MP", &target, scale, none) + key("B", base.getPositions().get(), 1, none);
+        out["POSITION"] = cached(s, positionKey, [&] {
             std::vector<float> d = scaled(*target.getPositions(), 3, 1.0f, none);
             for (std::size_t i = 0; i < d.size(); ++i) d[i] = scale * (d[i] - basePositions[i]);
             return writeFloatAccessor(s, d, 3, true, 34962);
         });
         if (const VertexArray* n = base.getNormals().get(); n && !sameArray(n, target.getNormals().get()))
-            out["NORMAL"] = cached(s, key("MN", &target, 1.0f, none), [&] {
+            out["NORMAL"] = cached(s, key("MN", &target, 1.0f, none) + key("B", n, 1, none), [&] {
                 std::vector<float> d = target.getNormals()->toFloats();
                 const std::vector<float> b = n->toFloats();
                 for (std::size_t i = 0; i < d.size(); ++i) d[i] -= b[i];
