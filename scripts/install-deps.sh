@@ -11,6 +11,8 @@ packages=(
   # find_package fails when they are absent; --no-install-recommends leaves them out.
   openimageio-tools
   libosmesa6-dev
+  # Highway: the rasterizer's SIMD fragment chains (one source, AVX-512 / AVX2 / SSE4 / portable).
+  libhwy-dev
   libdraco-dev libmeshoptimizer-dev
   clang libclang-rt-14-dev
 )

@@ -1,10 +1,10 @@
-// tessera-bench-programs: why the fast fragment instances exist. For each state
-// a fast instance serves (programs/FastSpec.h), the same fill-bound frame —
-// 512×512, 24 large overlapping triangles, one thread — is rendered by a
-// Rasterizer with fast programs and one without (every draw generic), frames
-// interleaved in this one process. Prints the median frame times and the ratio
-// generic/fast; an instance earns its place with a ratio clearly above 1.
-// Also checks that both images are identical (the test suite proves it too).
+// tessera-bench-programs: what the SIMD fragment chains (fragment/simd/Chain.h)
+// gain over the scalar generic program they are tested against. For eight
+// common states the same fill-bound frame — 512×512, 24 large overlapping
+// triangles, one thread — is rendered by a Rasterizer with the chains and one
+// without (every draw generic), frames interleaved in this one process. Prints
+// the median frame times and the ratio generic/chain. Also checks that both
+// images are identical (the test suite proves it too).
 #include "BenchUtil.h"
 
 #include <rasterizer/Rasterizer.h>
@@ -53,7 +53,7 @@ int main(int argc, char** argv) {
 
     std::printf("tessera-bench-programs: %dx%d, %d triangles, 1 thread, median of %d frames\n", size, size,
                 triangles, frames);
-    std::printf("| state | instance | Mfrag/frame | generic ms | fast ms | generic/fast |\n");
+    std::printf("| state | instance | Mfrag/frame | generic ms | chain ms | generic/chain |\n");
     std::printf("|---|---|---|---|---|---|\n");
     bool identical = true;
     for (const Case& k : cases) {

@@ -274,7 +274,7 @@ TEST_CASE("Combine: the key folds what cannot change a pixel and names the stage
     const auto dotPrograms = programs({cmdWith(TexEnvMode::Combine, dot, replaceA),
                                        cmdWith(TexEnvMode::Combine, dot, DEFAULT_ALPHA_COMBINE)});
     REQUIRE(dotPrograms.size() == 1);
-    CHECK(dotPrograms[0].instance == "generic");
+    CHECK(dotPrograms[0].instance.rfind("simd:", 0) == 0); // a SIMD chain (fragment/simd/Chain.h)
     CHECK(dotPrograms[0].stages.find("texture0:combine(dot3rgba)") != std::string::npos);
     // A different used argument is a different program.
     TexCombine modA{}, modB{};

@@ -1,17 +1,22 @@
 // FragmentProgramTest: the fragment programs chosen by canonical keys.
 //
-// 1. Differential: random states (half of them built to land on one of the
-//    fast instances), random triangles with perspective, colours and texture
-//    coordinates, over random colour, depth and stencil contents, rendered with
-//    RasterizerOptions::fastFragmentPrograms on and off. The generic path is the
-//    reference; every byte of every plane must be identical, and every fast
-//    instance must have been used.
+// 1. Differential: random states (a third of them plain RGBA8 ones, a third
+//    over every fragment option, a third adding cube maps, GL_COMBINE, the
+//    projective clip, per-pixel lighting, radial and per-vertex fog, textures
+//    that are not powers of two and multisampled targets), random triangles
+//    with perspective, colours and texture coordinates, over random colour,
+//    depth and stencil contents, rendered by the SIMD chains — once for every
+//    instruction set this CPU runs (AVX-512, AVX2, SSE4, portable) — and by the
+//    generic program (RasterizerOptions::fastFragmentPrograms off). The generic
+//    program is the reference; every byte of every plane must be identical.
 // 2. Canonical keys: states that cannot differ in output share one program,
 //    and a program runs only the stages its state calls for (programStats()).
 #include "TestHelpers.h"
 
 #include <rasterizer/Rasterizer.h>
 #include <rasterizer/Texture.h>
+
+#include "fragment/simd/Chain.h"
 
 #include <catch2/catch.hpp>
 
@@ -33,14 +38,17 @@ struct Planes {
     std::vector<std::uint8_t> color;
     std::vector<std::uint32_t> depth; // D24S8 words, or D32F bit patterns
     std::vector<std::uint8_t> stencil;
+    int samples = 1; ///< side by side in each row (Surface.h)
 
     Surfaces surfaces() {
         Surfaces s;
         s.width = W;
         s.height = H;
-        s.color = {color.data(), static_cast<std::size_t>(W * bytesPerPixel(format)), format};
-        s.depth = {depth.data(), static_cast<std::size_t>(W), depthFormat};
-        if (depthFormat == DepthFormat::D32FS8) s.stencil = {stencil.data(), static_cast<std::size_t>(W)};
+        s.samples = samples;
+        const auto cols = static_cast<std::size_t>(W * samples);
+        s.color = {color.data(), cols * static_cast<std::size_t>(bytesPerPixel(format)), format};
+        s.depth = {depth.data(), cols, depthFormat};
+        if (depthFormat == DepthFormat::D32FS8) s.stencil = {stencil.data(), cols};
         return s;
     }
 };
@@ -54,11 +62,31 @@ bool coin(std::mt19937& rng, double p = 0.5) { return std::bernoulli_distributio
 
 float unit(std::mt19937& rng) { return std::uniform_real_distribution<float>(0.0f, 1.0f)(rng); }
 
-std::shared_ptr<const Texture> randomTexture(std::mt19937& rng) {
+/// A random 8×8 texture, or with `anySize` one of 1 … 9 texels a side.
+std::shared_ptr<const Texture> randomTexture(std::mt19937& rng, bool anySize = false) {
     const TextureFormat f = pick<TextureFormat>(rng, 5);
-    std::vector<std::uint8_t> texels(8 * 8 * 4); // RGBA8 whatever the base format (Texture.h)
+    const int w = anySize ? 1 + static_cast<int>(rng() % 9) : 8, h = anySize ? 1 + static_cast<int>(rng() % 9) : 8;
+    std::vector<std::uint8_t> texels(static_cast<std::size_t>(w * h * 4)); // RGBA8 whatever the base format (Texture.h)
     for (auto& t : texels) t = static_cast<std::uint8_t>(rng());
-    return Texture::create(8, 8, f, texels, true);
+    return Texture::create(w, h, f, texels, coin(rng, 0.8));
+}
+
+std::shared_ptr<const Texture> randomCube(std::mt19937& rng) {
+    std::array<std::vector<std::uint8_t>, 6> faces;
+    for (auto& face : faces) {
+        face.resize(4 * 4 * 4);
+        for (auto& t : face) t = static_cast<std::uint8_t>(rng());
+    }
+    return Texture::createCube(4, pick<TextureFormat>(rng, 5), faces, true);
+}
+
+TexCombine randomCombine(std::mt19937& rng) {
+    TexCombine c;
+    c.func = pick<CombineFunc>(rng, 8);
+    for (auto& src : c.source) src = pick<CombineSource>(rng, 4);
+    for (auto& op : c.operand) op = pick<CombineOperand>(rng, 4);
+    c.scale = static_cast<std::uint8_t>(1u << (rng() % 3));
+    return c;
 }
 
 /// A random state; with `fastShaped` one that a fast instance may serve
@@ -121,24 +149,73 @@ void randomState(std::mt19937& rng, bool fastShaped, DrawCommand& cmd, ColorForm
     st.dither = coin(rng, 0.3);
 }
 
+/// On top of randomState's: cube maps, GL_COMBINE, the projective clip and
+/// textures of any size on four units, per-pixel lighting, radial and
+/// per-vertex fog; `samples` is the target's (4: multisampled, GL_MULTISAMPLE random).
+void extendState(std::mt19937& rng, DrawCommand& cmd, int& samples) {
+    PipelineState& st = cmd.state;
+    Uniforms& u = cmd.uniforms;
+    for (int t = 0; t < MAX_TEXTURE_UNITS; ++t) {
+        TextureUnitState& tu = st.textureUnits[static_cast<std::size_t>(t)];
+        tu.enabled = coin(rng, 0.45);
+        tu.envMode = pick<TexEnvMode>(rng, 6);
+        tu.combineRgb = randomCombine(rng);
+        tu.combineAlpha = randomCombine(rng);
+        tu.projectiveClip = coin(rng, 0.3);
+        tu.minFilter = pick<TexFilter>(rng, 6);
+        tu.magFilter = pick<TexFilter>(rng, 2);
+        tu.wrapS = pick<TexWrap>(rng, 3);
+        tu.wrapT = pick<TexWrap>(rng, 3);
+        const bool cube = coin(rng, 0.25);
+        tu.target = cube ? TexTarget::CubeMap : TexTarget::Texture2D;
+        u.textures[static_cast<std::size_t>(t)] = cube ? randomCube(rng) : randomTexture(rng, true);
+        u.envColors[static_cast<std::size_t>(t)] = {unit(rng), unit(rng), unit(rng), unit(rng)};
+    }
+    if (coin(rng, 0.3)) {
+        st.lighting = true;
+        st.perPixelLighting = true;
+        st.twoSidedLighting = coin(rng);
+        st.colorMaterial = coin(rng);
+        st.lightCount = 1 + static_cast<int>(rng() % 2);
+        for (int l = 0; l < st.lightCount; ++l) {
+            LightParams& light = u.lights[static_cast<std::size_t>(l)];
+            light.position = {unit(rng) - 0.5f, unit(rng) - 0.5f, 1.0f, coin(rng) ? 0.0f : 1.0f};
+            light.diffuse = {unit(rng), unit(rng), unit(rng), 1.0f};
+            light.specular = {unit(rng), unit(rng), unit(rng), 1.0f};
+        }
+        u.material.specular = {unit(rng), unit(rng), unit(rng), 1.0f};
+        u.material.shininess = 64.0f * unit(rng);
+    }
+    st.fogDistance = coin(rng) ? FogDistance::Radial : FogDistance::EyeZ;
+    st.fogPerVertex = coin(rng, 0.3);
+    samples = coin(rng, 0.3) ? MAX_SAMPLES : 1;
+    st.multisample = coin(rng);
+    st.sampleAlphaToCoverage = coin(rng);
+    st.sampleAlphaToOne = coin(rng);
+}
+
 /// Six random triangles with w in [0.5, 2], colours and texture coordinates.
-std::vector<float> randomTriangles(std::mt19937& rng, std::vector<float>& colors, std::vector<float>& tex) {
+std::vector<float> randomTriangles(std::mt19937& rng, std::vector<float>& colors, std::vector<float>& tex,
+                                   std::vector<float>& normals) {
     std::vector<float> pos;
     for (int v = 0; v < 18; ++v) {
         const float w = 0.5f + 1.5f * unit(rng);
         pos.insert(pos.end(), {(2.4f * unit(rng) - 1.2f) * w, (2.4f * unit(rng) - 1.2f) * w,
                                (2.0f * unit(rng) - 1.0f) * w, w});
         colors.insert(colors.end(), {unit(rng), unit(rng), unit(rng), unit(rng)});
-        tex.insert(tex.end(), {3.0f * unit(rng) - 1.0f, 3.0f * unit(rng) - 1.0f});
+        tex.insert(tex.end(), {3.0f * unit(rng) - 1.0f, 3.0f * unit(rng) - 1.0f, 2.0f * unit(rng) - 1.0f,
+                               2.0f * unit(rng) - 0.5f});
+        normals.insert(normals.end(), {unit(rng) - 0.5f, unit(rng) - 0.5f, 1.0f});
     }
     return pos;
 }
 
-Planes randomPlanes(std::mt19937& rng, ColorFormat format, DepthFormat depthFormat) {
-    Planes p{format, depthFormat, {}, {}, {}};
-    p.color.resize(static_cast<std::size_t>(W * H * bytesPerPixel(format)));
+Planes randomPlanes(std::mt19937& rng, ColorFormat format, DepthFormat depthFormat, int samples = 1) {
+    Planes p{format, depthFormat, {}, {}, {}, samples};
+    const int n = W * H * samples;
+    p.color.resize(static_cast<std::size_t>(n * bytesPerPixel(format)));
     for (auto& b : p.color) b = static_cast<std::uint8_t>(rng());
-    p.depth.resize(static_cast<std::size_t>(W * H));
+    p.depth.resize(static_cast<std::size_t>(n));
     for (auto& d : p.depth) {
         if (depthFormat == DepthFormat::D24S8 || depthFormat == DepthFormat::D16) {
             d = static_cast<std::uint32_t>(rng());
@@ -147,7 +224,7 @@ Planes randomPlanes(std::mt19937& rng, ColorFormat format, DepthFormat depthForm
             std::memcpy(&d, &z, 4);
         }
     }
-    p.stencil.resize(static_cast<std::size_t>(W * H));
+    p.stencil.resize(static_cast<std::size_t>(n));
     for (auto& s : p.stencil) s = static_cast<std::uint8_t>(rng());
     return p;
 }
@@ -163,51 +240,63 @@ void render(Rasterizer& rast, Planes& planes, const DrawCommand& cmd) {
 
 } // namespace
 
-TEST_CASE("fragment programs: every fast instance is bit-identical to the generic path", "[program]") {
-    RasterizerOptions fastOpt, genericOpt;
-    fastOpt.threads = genericOpt.threads = 0;
+TEST_CASE("fragment programs: every SIMD chain, on every instruction set, is bit-identical to the generic program",
+          "[program]") {
+    RasterizerOptions genericOpt;
+    genericOpt.threads = 0;
     genericOpt.fastFragmentPrograms = false;
-    Rasterizer fast(fastOpt), generic(genericOpt);
-    std::set<std::string> instancesUsed;
-    int compared = 0;
+    Rasterizer generic(genericOpt);
+    const std::vector<std::string> targets = chainTargets();
+    INFO("instruction sets: " << targets.size());
+    REQUIRE(!targets.empty());
+    for (const std::string& target : targets) {
+        setChainTarget(target);
+        RasterizerOptions simdOpt;
+        simdOpt.threads = 0;
+        Rasterizer simd(simdOpt); // a new program cache: chains built for `target`
+        std::set<std::string> instancesUsed;
+        int compared = 0;
+        for (int seed = 1; seed <= 1500; ++seed) {
+            std::mt19937 rng(static_cast<std::uint32_t>(seed));
+            DrawCommand cmd;
+            ColorFormat format;
+            DepthFormat depthFormat;
+            int samples = 1;
+            randomState(rng, seed % 3 == 0, cmd, format, depthFormat);
+            if (seed % 3 == 2) extendState(rng, cmd, samples);
+            std::vector<float> colors, tex, normals;
+            const std::vector<float> pos = randomTriangles(rng, colors, tex, normals);
+            cmd.vertices.vertexCount = 18;
+            cmd.vertices.position = {pos.data(), 4, 0};
+            cmd.vertices.color = {colors.data(), 4, 0};
+            cmd.vertices.normal = {normals.data(), 3, 0};
+            for (auto& t : cmd.vertices.texCoords) t = {tex.data(), seed % 3 == 2 ? 4 : 2, 0};
+            cmd.indexCount = 18;
+            Planes a = randomPlanes(rng, format, depthFormat, samples);
+            Planes b = a;
+            render(simd, a, cmd);
+            render(generic, b, cmd);
+            for (const ProgramStats& p : simd.programStats()) instancesUsed.insert(p.instance);
+            for (const ProgramStats& p : generic.programStats()) REQUIRE(p.instance == "generic");
 
-    for (int seed = 1; seed <= 2000; ++seed) {
-        std::mt19937 rng(static_cast<std::uint32_t>(seed));
-        DrawCommand cmd;
-        ColorFormat format;
-        DepthFormat depthFormat;
-        const bool fastShaped = seed % 2 == 1;
-        randomState(rng, fastShaped, cmd, format, depthFormat);
-        std::vector<float> colors, tex;
-        const std::vector<float> pos = randomTriangles(rng, colors, tex);
-        cmd.vertices.vertexCount = 18;
-        cmd.vertices.position = {pos.data(), 4, 0};
-        cmd.vertices.color = {colors.data(), 4, 0};
-        cmd.vertices.texCoords[0] = {tex.data(), 2, 0};
-        cmd.vertices.texCoords[1] = {tex.data(), 2, 0};
-        cmd.indexCount = 18;
-        Planes a = randomPlanes(rng, format, depthFormat);
-        Planes b = a;
-        render(fast, a, cmd);
-        render(generic, b, cmd);
-        for (const ProgramStats& p : fast.programStats()) instancesUsed.insert(p.instance);
-        for (const ProgramStats& p : generic.programStats()) REQUIRE(p.instance == "generic");
-
-        INFO("seed " << seed << ", stages " << (fast.programStats().empty() ? "-" : fast.programStats()[0].stages)
-                     << ", instance " << (fast.programStats().empty() ? "-" : fast.programStats()[0].instance));
-        REQUIRE(fast.stats().fragmentsWritten == generic.stats().fragmentsWritten);
-        REQUIRE(a.color == b.color);
-        REQUIRE(a.depth == b.depth);
-        REQUIRE(a.stencil == b.stencil);
-        ++compared;
+            INFO(target << ", seed " << seed << ", stages "
+                        << (simd.programStats().empty() ? "-" : simd.programStats()[0].stages) << ", instance "
+                        << (simd.programStats().empty() ? "-" : simd.programStats()[0].instance));
+            REQUIRE(simd.stats().fragmentsShaded == generic.stats().fragmentsShaded);
+            REQUIRE(simd.stats().fragmentsWritten == generic.stats().fragmentsWritten);
+            REQUIRE(a.color == b.color);
+            REQUIRE(a.depth == b.depth);
+            REQUIRE(a.stencil == b.stencil);
+            ++compared;
+        }
+        CHECK(compared == 1500);
+        // The chain of this instruction set ran, and the generic program only
+        // for per-sample coverage (GL_MULTISAMPLE on a multisampled target).
+        INFO(target);
+        CHECK(instancesUsed.count("simd:" + target) == 1);
+        CHECK(instancesUsed.size() == 2);
     }
-    CHECK(compared == 2000);
-    // Each of the eight fast instances served some case (else it went untested).
-    std::set<std::string> fastUsed = instancesUsed;
-    fastUsed.erase("generic");
-    INFO("fast instances used: " << fastUsed.size());
-    CHECK(fastUsed.size() == 8);
-    CHECK(instancesUsed.count("generic") == 1);
+    setChainTarget("");
 }
 
 namespace {

@@ -51,9 +51,10 @@ struct RasterizerOptions {
     /// Triangle draws at least this large are transformed and set up on the
     /// worker threads (merged in submission order); smaller ones on the caller's.
     int parallelSetupMinTriangles = 2048;
-    /// Fragment programs: the fast template instances where a draw's key has one,
-    /// else the generic path. false runs the generic path for every draw (to
-    /// measure the fast ones, and to test that they are bit-identical).
+    /// Fragment programs: each draw's SIMD chain (the best instruction set the
+    /// CPU has: AVX-512, AVX2, SSE4 or portable, chosen at run time), else the
+    /// scalar generic program. false runs the generic program for every draw
+    /// (to measure the chains, and to test that they are bit-identical).
     bool fastFragmentPrograms = true;
 };
 

@@ -1,14 +1,19 @@
 // FragmentProgram: the code that scans one triangle over a tile and shades its
 // pixels, chosen per draw by its FragmentKey (ProgramCache.h).
 //
-// Every program is an instance of one template, rasterizeWith<Spec>: the Spec
-// answers each of the key's questions ("is there a depth test?", "which colour
-// format?"). The generic Spec reads the answers from the draw's key at run time
-// and so covers every state; a fast Spec (programs/FastSpec.h) answers with
-// constants, so the compiler drops the stages the state does not call for and
-// the branches of those it does. Both run the same statements on the same
-// values, so a fast instance is bit-identical to the generic path by
-// construction — and tests/rasterizer/FragmentProgramTest.cpp checks it.
+// A draw runs one of two programs: its key's SIMD chain (fragment/simd/Chain.h,
+// the fast path: only the stages the state calls for, on 4×4 blocks in vector
+// registers), or the generic program here, rasterizeWith<GenericSpec>, scalar,
+// one 2×2 quad at a time, every decision read from the key at run time. The
+// generic program is the reference: the chains do the same IEEE operations in
+// the same order lane by lane (some stages call writeFragment below, or the
+// same sampler and combiner functions, per lane), and
+// tests/rasterizer/FragmentProgramTest.cpp checks them bit-identical to it on
+// random states for every instruction set. It also serves the one state no
+// chain does yet: per-sample coverage (rasterizeSamples).
+//
+// The Spec of rasterizeWith answers each of the key's questions ("is there a
+// depth test?", "which colour format?"); GenericSpec from the key.
 //
 // Stages, in GLES 1.1 order (§3.7–§4.1): interpolation (perspective-correct
 // varyings, screen-linear depth) → [per-pixel lighting] → texture sampling
@@ -24,6 +29,7 @@
 #include "fragment/stages/CompareFunc.h"
 #include "fragment/stages/Fog.h"
 #include "fragment/stages/TexEnv.h"
+#include "fragment/simd/Block.h"
 #include "format/ColorPixel.h"
 #include "format/DepthStencil.h"
 #include "raster/SamplePattern.h"
@@ -55,8 +61,9 @@ using RasterizeFn = void (*)(const SetupTriangle& tri, const DrawState& ds, cons
 struct FragmentProgram {
     FragmentKey key;
     RasterizeFn rasterize = nullptr;
-    const char* instance = "generic"; ///< the template instance that runs it
+    const char* instance = "generic"; ///< what runs it: "generic", or "simd:" and the instruction set
     int id = 0;                       ///< index in the ProgramCache, for per-program counters
+    Chain chain;                      ///< the SIMD chain's stages (fragment/simd/Chain.h), if it runs one
 };
 
 /// The Spec of the generic path: every answer from the key.
@@ -87,6 +94,96 @@ struct GenericSpec {
     static bool alphaToOne(const FragmentKey& k) noexcept { return k.alphaToOne; }
     static bool coverageMask(const FragmentKey& k) noexcept { return k.coverageMask; }
 };
+
+/// The per-sample part of one fragment at (px, py) in GLES 1.1 order: stencil
+/// test, depth test and write, blending, dithering and conversion, logic op,
+/// write mask and store, for each sample in `samples`; `c` is the fragment's
+/// colour after alpha test. `e` (the pixel's three edge values) gives per-sample
+/// depth with per-sample coverage; `pixelDepth` is the depth at the centre.
+/// Returns whether any sample passed (the fragment counts as written). Shared
+/// by shadeQuad and the SIMD chains' scalar stages (fragment/simd), so both
+/// run the same statements.
+template <class Spec>
+inline bool writeFragment(const SetupTriangle& tri, const DrawState& ds, const Surfaces& target, int px, int py,
+                          const std::int64_t e[3], double pixelDepth, unsigned samples, const float c[4]) noexcept {
+    const FragmentKey& key = ds.key;
+    const PipelineState& st = ds.state;
+    const bool needDepth = Spec::stencil(key) || Spec::depthTest(key) || Spec::depthWrite(key);
+    const ColorLayout layout = colorLayout(Spec::format(key));
+    bool anyWritten = false;
+    for (int smp = 0; smp < Spec::samples(key); ++smp) {
+        if (!(samples & (1u << smp))) continue;
+        // The sample's column in its plane's row (Surface.h) and its depth:
+        // at the sample with per-sample coverage, else the pixel centre's.
+        const int col = px * Spec::samples(key) + smp;
+        double z = pixelDepth;
+        if (needDepth && Spec::samples(key) > 1 && Spec::sampleCoverage(key)) {
+            const double l0 = static_cast<double>(atSample(tri.edge[0], e[0], smp)) * tri.invArea2;
+            const double l1 = static_cast<double>(atSample(tri.edge[1], e[1], smp)) * tri.invArea2;
+            const double l2 = static_cast<double>(atSample(tri.edge[2], e[2], smp)) * tri.invArea2;
+            z = l0 * tri.z[0] + l1 * tri.z[1] + l2 * tri.z[2] + tri.depthOffset;
+        }
+
+        // Stencil test (§4.1.5), then the depth test: the stencil value is
+        // updated by the face's fail, depth-fail or depth-pass operation, with
+        // the write mask. (ref & mask) func (stored & mask); a disabled or absent
+        // depth test counts as passed.
+        if (Spec::stencil(key)) {
+            const int f = tri.backFacing ? 1 : 0;
+            const StencilFaceState& face = tri.backFacing ? st.stencil.back : st.stencil.front;
+            const std::uint8_t stored = loadStencil(target, col, py);
+            const std::uint8_t valueMask = ds.stencilValueMask[f], ref = ds.stencilRef[f];
+            StencilOp op = face.depthPass;
+            bool pass = compare(face.func, static_cast<std::uint8_t>(ref & valueMask),
+                                static_cast<std::uint8_t>(stored & valueMask));
+            if (!pass) {
+                op = face.fail;
+            } else if (Spec::depthTest(key) &&
+                       !depthTestWrite(target.depth, col, py, z, st.depthFunc, true, false)) {
+                op = face.depthFail;
+                pass = false;
+            }
+            if (op != StencilOp::Keep)
+                storeStencil(target, col, py, applyStencilOp(op, stored, ref), ds.stencilWriteMask[f]);
+            if (!pass) continue;
+            // Passed both: write depth (M3G: even with the depth test off).
+            if (Spec::depthWrite(key)) depthTestWrite(target.depth, col, py, z, st.depthFunc, false, true);
+        } else if ((Spec::depthTest(key) || Spec::depthWrite(key)) &&
+                   !depthTestWrite(target.depth, col, py, z, st.depthFunc, Spec::depthTest(key),
+                                   Spec::depthWrite(key))) {
+            // Depth test (§4.1.5). M3G's rule: depth is written when depthWrite is
+            // set even if the test is disabled; without a depth plane neither
+            // happens. The depth is clamped and quantized to the plane's format
+            // first, so the compare is between stored values (format/DepthStencil.h).
+            continue;
+        }
+
+        anyWritten = true;
+        if (!Spec::colorOut(key)) continue;
+
+        // Blending (§4.1.7) on the destination as the format reads it, then
+        // conversion with or without dithering (§4.1.8, by pixel), the logic op
+        // on the stored bits (§4.1.9, replacing blending), the write mask (§4.2.2).
+        std::uint8_t* dst = target.color.pixels + static_cast<std::size_t>(py) * target.color.rowStride +
+                            static_cast<std::size_t>(col) * static_cast<std::size_t>(layout.bytes);
+        const bool readsDst = Spec::blend(key) || Spec::logicOp(key) || !Spec::fullMask(key);
+        const std::uint32_t old = readsDst ? loadRaw(layout, dst) : 0u;
+        const float threshold = ditherThreshold(Spec::dither(key), px, py);
+        std::uint32_t value;
+        if (Spec::blend(key)) {
+            float s[4], d[4], out[4];
+            for (int k = 0; k < 4; ++k) s[k] = saturate(c[k]);
+            unpackColor(layout, old, d);
+            applyBlend(st.blend, s, d, ds.blendColor, out);
+            value = packColor(layout, out, threshold);
+        } else {
+            value = packColor(layout, c, threshold);
+        }
+        if (Spec::logicOp(key)) value = applyLogicOp(st.logicOp, value, old);
+        storeRaw(layout, dst, Spec::fullMask(key) ? value : maskedStore(old, value, ds.colorWriteBits));
+    }
+    return anyWritten;
+}
 
 /// Shades quad (x, y)…(x+1, y+1). `e[p][i]` is the unbiased value of edge i at
 /// pixel p (0 top-left, 1 top-right, 2 bottom-left, 3 bottom-right); bit p of
@@ -166,7 +263,6 @@ inline void shadeQuad(const SetupTriangle& tri, const DrawState& ds, const Surfa
                             texS[u][2] - texS[u][0], texT[u][2] - texT[u][0]);
     }
 
-    const ColorLayout layout = colorLayout(Spec::format(key));
     std::uint64_t shaded = 0, written = 0;
 
     for (int p = 0; p < 4; ++p) {
@@ -250,79 +346,7 @@ inline void shadeQuad(const SetupTriangle& tri, const DrawState& ds, const Surfa
         // (on every colour format), so compare 8-bit values.
         if (Spec::alphaTest(key) && !compare(st.alphaFunc, toUnorm8(c[3]), ds.alphaRef)) continue;
 
-        bool anyWritten = false;
-        for (int smp = 0; smp < Spec::samples(key); ++smp) {
-            if (!(samples & (1u << smp))) continue;
-            // The sample's column in its plane's row (Surface.h) and its depth:
-            // at the sample with per-sample coverage, else the pixel centre's.
-            const int col = px * Spec::samples(key) + smp;
-            double z = depth[p];
-            if (needDepth && Spec::samples(key) > 1 && Spec::sampleCoverage(key)) {
-                const double l0 = static_cast<double>(atSample(tri.edge[0], e[p][0], smp)) * tri.invArea2;
-                const double l1 = static_cast<double>(atSample(tri.edge[1], e[p][1], smp)) * tri.invArea2;
-                const double l2 = static_cast<double>(atSample(tri.edge[2], e[p][2], smp)) * tri.invArea2;
-                z = l0 * tri.z[0] + l1 * tri.z[1] + l2 * tri.z[2] + tri.depthOffset;
-            }
-
-            // Stencil test (§4.1.5), then the depth test: the stencil value is
-            // updated by the face's fail, depth-fail or depth-pass operation, with
-            // the write mask. (ref & mask) func (stored & mask); a disabled or absent
-            // depth test counts as passed.
-            if (Spec::stencil(key)) {
-                const int f = tri.backFacing ? 1 : 0;
-                const StencilFaceState& face = tri.backFacing ? st.stencil.back : st.stencil.front;
-                const std::uint8_t stored = loadStencil(target, col, py);
-                const std::uint8_t valueMask = ds.stencilValueMask[f], ref = ds.stencilRef[f];
-                StencilOp op = face.depthPass;
-                bool pass = compare(face.func, static_cast<std::uint8_t>(ref & valueMask),
-                                    static_cast<std::uint8_t>(stored & valueMask));
-                if (!pass) {
-                    op = face.fail;
-                } else if (Spec::depthTest(key) &&
-                           !depthTestWrite(target.depth, col, py, z, st.depthFunc, true, false)) {
-                    op = face.depthFail;
-                    pass = false;
-                }
-                if (op != StencilOp::Keep)
-                    storeStencil(target, col, py, applyStencilOp(op, stored, ref), ds.stencilWriteMask[f]);
-                if (!pass) continue;
-                // Passed both: write depth (M3G: even with the depth test off).
-                if (Spec::depthWrite(key)) depthTestWrite(target.depth, col, py, z, st.depthFunc, false, true);
-            } else if ((Spec::depthTest(key) || Spec::depthWrite(key)) &&
-                       !depthTestWrite(target.depth, col, py, z, st.depthFunc, Spec::depthTest(key),
-                                       Spec::depthWrite(key))) {
-                // Depth test (§4.1.5). M3G's rule: depth is written when depthWrite is
-                // set even if the test is disabled; without a depth plane neither
-                // happens. The depth is clamped and quantized to the plane's format
-                // first, so the compare is between stored values (format/DepthStencil.h).
-                continue;
-            }
-
-            anyWritten = true;
-            if (!Spec::colorOut(key)) continue;
-
-            // Blending (§4.1.7) on the destination as the format reads it, then
-            // conversion with or without dithering (§4.1.8, by pixel), the logic op
-            // on the stored bits (§4.1.9, replacing blending), the write mask (§4.2.2).
-            std::uint8_t* dst = target.color.pixels + static_cast<std::size_t>(py) * target.color.rowStride +
-                                static_cast<std::size_t>(col) * static_cast<std::size_t>(layout.bytes);
-            const bool readsDst = Spec::blend(key) || Spec::logicOp(key) || !Spec::fullMask(key);
-            const std::uint32_t old = readsDst ? loadRaw(layout, dst) : 0u;
-            const float threshold = ditherThreshold(Spec::dither(key), px, py);
-            std::uint32_t value;
-            if (Spec::blend(key)) {
-                float s[4], d[4], out[4];
-                for (int k = 0; k < 4; ++k) s[k] = saturate(c[k]);
-                unpackColor(layout, old, d);
-                applyBlend(st.blend, s, d, ds.blendColor, out);
-                value = packColor(layout, out, threshold);
-            } else {
-                value = packColor(layout, c, threshold);
-            }
-            if (Spec::logicOp(key)) value = applyLogicOp(st.logicOp, value, old);
-            storeRaw(layout, dst, Spec::fullMask(key) ? value : maskedStore(old, value, ds.colorWriteBits));
-        }
-        if (anyWritten) ++written;
+        if (writeFragment<Spec>(tri, ds, target, px, py, e[p], depth[p], samples, c)) ++written;
     }
     counters.shaded += shaded;
     counters.written += written;

@@ -1,8 +1,8 @@
 // ProgramCache: one FragmentProgram per distinct FragmentKey, made on first use
 // and kept for the Rasterizer's lifetime (programs are referenced by the draw
-// states of frames in flight, so they are never freed or moved). A key served
-// by a fast instance (programs/FastSpec.h) gets it; every other key the
-// generic one. Used by the submitting thread only (Rasterizer::draw()).
+// states of frames in flight, so they are never freed or moved). A key gets
+// its SIMD chain (fragment/simd/Chain.h) where one serves it, else the generic
+// program. Used by the submitting thread only (Rasterizer::draw()).
 #pragma once
 
 #include "fragment/FragmentKey.h"
@@ -16,15 +16,15 @@ namespace tessera::rast {
 
 class ProgramCache {
 public:
-    /// `fast` false: every key gets the generic instance (RasterizerOptions).
-    explicit ProgramCache(bool fast) : mFast(fast) {}
+    /// `simd` false: every key gets the generic program (RasterizerOptions).
+    explicit ProgramCache(bool simd) : mSimd(simd) {}
 
     const FragmentProgram& get(const FragmentKey& key);
     std::size_t size() const noexcept { return mById.size(); }
     const FragmentProgram& byId(int id) const noexcept { return *mById[static_cast<std::size_t>(id)]; }
 
 private:
-    bool mFast;
+    bool mSimd;
     std::vector<const FragmentProgram*> mById;
     std::unordered_map<FragmentKey, std::unique_ptr<FragmentProgram>, FragmentKeyHash> mPrograms;
 };

@@ -1,9 +1,9 @@
 // TriangleTraversal: which pixels of one tile a triangle covers, found
 // hierarchically — 16×16 blocks, then 4×4 blocks, then pixels — with trivial
 // reject and trivial accept at each level (llvmpipe's lp_rast_tri_tmp.h scheme,
-// RYG's "Optimizing the basic rasterizer"). Covered pixels are delivered as 2×2
-// quads with a coverage mask to the caller's `shade(x, y, mask)`; a block every
-// edge accepts is delivered without a single per-pixel edge test.
+// RYG's "Optimizing the basic rasterizer"). Covered pixels are delivered as
+// 4×4 blocks (or 2×2 quads) with a coverage mask to the caller's `shade`; a
+// block every edge accepts is delivered without a single per-pixel edge test.
 //
 // Exactness: every decision is an exact integer comparison of the same edge
 // values E = c + a·x + b·y the naive loop would compute, so the covered set is
@@ -64,23 +64,24 @@ inline unsigned classify(const EdgeFunction& e, int x0, int y0, int size) noexce
     return lo >= 0 ? ACCEPT : PARTIAL;
 }
 
-/// Mask of the quad at (x, y) restricted to rect r (bit p: pixel p of the quad,
-/// 0 top-left, 1 top-right, 2 bottom-left, 3 bottom-right).
-inline unsigned rectMask(const PixelRect& r, int x, int y) noexcept {
+/// Mask of the 4×4 block at (x0, y0) restricted to rect r (bit 4·j + i:
+/// pixel (x0 + i, y0 + j)).
+inline unsigned rectMask4(const PixelRect& r, int x0, int y0) noexcept {
+    unsigned row = 0;
+    for (int i = 0; i < 4; ++i)
+        if (x0 + i >= r.x0 && x0 + i <= r.x1) row |= 1u << i;
     unsigned m = 0;
-    for (int p = 0; p < 4; ++p) {
-        const int px = x + (p & 1), py = y + (p >> 1);
-        if (px >= r.x0 && px <= r.x1 && py >= r.y0 && py <= r.y1) m |= 1u << p;
-    }
+    for (int j = 0; j < 4; ++j)
+        if (y0 + j >= r.y0 && y0 + j <= r.y1) m |= row << (4 * j);
     return m;
 }
 
 /// Per-pixel tests in a partial 4×4 block at (x0, y0) for the edges in `edgeMask`
 /// (bit i: edge i still undecided), in Int arithmetic (see the proof above).
-template <class Int, class Shade>
-void shadePartial4(const EdgeFunction (&edge)[3], unsigned edgeMask, const PixelRect& r, int x0, int y0,
-                   Shade& shade) {
-    unsigned covered = 0xffffu; // bit 4·j + i: pixel (x0 + i, y0 + j)
+/// Returns the covered pixels, bit 4·j + i for pixel (x0 + i, y0 + j).
+template <class Int>
+unsigned coverPartial4(const EdgeFunction (&edge)[3], unsigned edgeMask, int x0, int y0) noexcept {
+    unsigned covered = 0xffffu;
     for (int k = 0; k < 3; ++k) {
         if (!(edgeMask & (1u << k))) continue;
         const EdgeFunction& e = edge[k];
@@ -94,28 +95,18 @@ void shadePartial4(const EdgeFunction (&edge)[3], unsigned edgeMask, const Pixel
         }
         covered &= bits;
     }
-    if (!covered) return;
-    for (int qy = 0; qy < 4; qy += 2)
-        for (int qx = 0; qx < 4; qx += 2) {
-            const int shift = 4 * qy + qx;
-            const unsigned m = ((covered >> shift) & 0x3u) | (((covered >> (shift + 4)) & 0x3u) << 2);
-            const unsigned mask = m & rectMask(r, x0 + qx, y0 + qy);
-            if (mask) shade(x0 + qx, y0 + qy, mask);
-        }
-}
-
-template <class Shade> void shadeFull(const PixelRect& r, int x0, int y0, int size, Shade& shade) {
-    for (int y = y0; y < y0 + size; y += 2)
-        for (int x = x0; x < x0 + size; x += 2)
-            if (const unsigned mask = rectMask(r, x, y)) shade(x, y, mask);
+    return covered;
 }
 
 } // namespace traversal
 
 /// Visits the pixels of `r` (inside one tile, tile origin a multiple of 16)
-/// covered by the triangle. `shade(x, y, mask)` gets each 2×2 quad with coverage.
+/// covered by the triangle, one 4×4 block at a time: `shade(x0, y0, mask)` gets
+/// each block with any coverage, x0 and y0 multiples of 4, bit 4·j + i of mask
+/// for pixel (x0 + i, y0 + j) (covered and inside r). Blocks come in no
+/// particular order; each at most once.
 template <class Shade>
-void traverseTriangle(const EdgeFunction (&edge)[3], bool int32Edges, const PixelRect& r, Shade&& shade) {
+void traverseTriangleBlocks(const EdgeFunction (&edge)[3], bool int32Edges, const PixelRect& r, Shade&& shade) {
     using namespace traversal;
     if (r.empty()) return;
     const int bx0 = r.x0 & ~15, by0 = r.y0 & ~15;
@@ -130,11 +121,7 @@ void traverseTriangle(const EdgeFunction (&edge)[3], bool int32Edges, const Pixe
                 if (c == PARTIAL) undecided |= 1u << k;
             }
             if (rejected) continue;
-            if (!undecided) { // fully covered block: no edge test at all
-                shadeFull(r, bx, by, 16, shade);
-                continue;
-            }
-            // 4×4 blocks of the partial 16×16 block.
+            // 4×4 blocks of the 16×16 block; a fully covered one needs no edge test at all.
             for (int sy = by; sy < by + 16 && sy <= r.y1; sy += 4) {
                 if (sy + 3 < r.y0) continue;
                 for (int sx = bx; sx < bx + 16 && sx <= r.x1; sx += 4) {
@@ -148,13 +135,30 @@ void traverseTriangle(const EdgeFunction (&edge)[3], bool int32Edges, const Pixe
                         if (c == PARTIAL) partial |= 1u << k;
                     }
                     if (out) continue;
-                    if (!partial) shadeFull(r, sx, sy, 4, shade);
-                    else if (int32Edges) shadePartial4<std::int32_t>(edge, partial, r, sx, sy, shade);
-                    else shadePartial4<std::int64_t>(edge, partial, r, sx, sy, shade);
+                    unsigned mask = rectMask4(r, sx, sy);
+                    if (partial)
+                        mask &= int32Edges ? coverPartial4<std::int32_t>(edge, partial, sx, sy)
+                                           : coverPartial4<std::int64_t>(edge, partial, sx, sy);
+                    if (mask) shade(sx, sy, mask);
                 }
             }
         }
     }
+}
+
+/// The same pixels as 2×2 quads: `shade(x, y, mask)` gets each quad with
+/// coverage, bit p of mask for pixel p (0 top-left, 1 top-right, 2 bottom-left,
+/// 3 bottom-right).
+template <class Shade>
+void traverseTriangle(const EdgeFunction (&edge)[3], bool int32Edges, const PixelRect& r, Shade&& shade) {
+    traverseTriangleBlocks(edge, int32Edges, r, [&](int x0, int y0, unsigned block) {
+        for (int qy = 0; qy < 4; qy += 2)
+            for (int qx = 0; qx < 4; qx += 2) {
+                const int shift = 4 * qy + qx;
+                const unsigned m = ((block >> shift) & 0x3u) | (((block >> (shift + 4)) & 0x3u) << 2);
+                if (m) shade(x0 + qx, y0 + qy, m);
+            }
+    });
 }
 
 } // namespace tessera::rast

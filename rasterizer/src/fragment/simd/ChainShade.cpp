@@ -1,0 +1,344 @@
+// The SIMD chains' shading stages (Block.h): interpolation, the primary
+// colour, per-pixel lighting, texture coordinates and λ, sampling, the texture
+// environments and GL_COMBINE, fog and the alpha test. Compiled once per
+// instruction set by Highway (foreach_target.h re-includes this file for
+// AVX-512, AVX2, SSE4 and the portable fallback); Chain.cpp picks the stages.
+//
+// Bit-identity with the generic program (FragmentProgram.h) is by construction:
+// every stage performs, lane by lane, the same IEEE operations in the same
+// order on the same values as shadeQuad does per pixel (the rasterizer is
+// built with -ffp-contract=off, so neither side fuses a multiply and an add).
+// Comparisons mirror the scalar code's NaN behaviour: a != b is !(a == b).
+// Where the scalar code calls a function of its own (fogFactor's exp, the
+// lighting equation, GL_COMBINE, cube maps) the stage calls that very function
+// on each live lane — "scalar lanes" — so those states run the chain too, with
+// the per-lane part not yet vectorized (docs/performance.md lists them).
+#undef HWY_TARGET_INCLUDE
+#define HWY_TARGET_INCLUDE "fragment/simd/ChainShade.cpp"
+#include <hwy/foreach_target.h> // IWYU pragma: keep
+
+#include "fragment/simd/ChainStages-inl.h"
+
+#include <hwy/highway.h>
+
+HWY_BEFORE_NAMESPACE();
+namespace tessera::rast::HWY_NAMESPACE {
+
+namespace hn = hwy::HWY_NAMESPACE;
+
+// --- Interpolation ------------------------------------------------------------
+// λ_i = E_i / (2·area) in double; depth = Σ λ_i z_i + offset; the float weights
+// b_i = λ_i (· 1/w_i, normalized, with perspective); var = v0 + b1·(v1 − v0) + b2·(v2 − v0).
+bool StageInterpolate(Block& b, int) noexcept {
+    const SetupTriangle& tri = *b.tri;
+    const DrawState& ds = *b.ds;
+    const FragmentKey& key = ds.key;
+    const bool needDepth = key.stencil || key.depthTest() || key.depthWrite;
+    const int nv = ds.varyingCount;
+    const bool varyings = key.color && nv > 0;
+
+    const hn::ScalableTag<double> dd;
+    const hn::Rebind<std::int64_t, decltype(dd)> di;
+    const hn::Rebind<float, decltype(dd)> dh;
+    const auto inv = hn::Set(dd, tri.invArea2);
+    const auto z0 = hn::Set(dd, tri.z[0]), z1 = hn::Set(dd, tri.z[1]), z2 = hn::Set(dd, tri.z[2]);
+    const auto off = hn::Set(dd, tri.depthOffset);
+    for (int i = 0; i < BLOCK_LANES; i += static_cast<int>(hn::Lanes(dd))) {
+        const auto l0 = hn::Mul(hn::ConvertTo(dd, hn::Load(di, b.edge[0] + i)), inv);
+        const auto l1 = hn::Mul(hn::ConvertTo(dd, hn::Load(di, b.edge[1] + i)), inv);
+        const auto l2 = hn::Mul(hn::ConvertTo(dd, hn::Load(di, b.edge[2] + i)), inv);
+        if (needDepth)
+            hn::Store(hn::Add(hn::Add(hn::Add(hn::Mul(l0, z0), hn::Mul(l1, z1)), hn::Mul(l2, z2)), off), dd,
+                      b.depth + i);
+        if (varyings) {
+            hn::Store(hn::DemoteTo(dh, l0), dh, b.bary[0] + i);
+            hn::Store(hn::DemoteTo(dh, l1), dh, b.bary[1] + i);
+            hn::Store(hn::DemoteTo(dh, l2), dh, b.bary[2] + i);
+        }
+    }
+    if (!varyings) return true;
+
+    const hn::ScalableTag<float> df;
+    const float* v0 = tri.varyings;
+    const float* v1 = v0 + nv;
+    const float* v2 = v1 + nv;
+    float d1[MAX_BLOCK_VARYINGS], d2[MAX_BLOCK_VARYINGS];
+    for (int k = 0; k < nv; ++k) {
+        d1[k] = v1[k] - v0[k];
+        d2[k] = v2[k] - v0[k];
+    }
+    const auto one = hn::Set(df, 1.0f);
+    for (int i = 0; i < BLOCK_LANES; i += static_cast<int>(hn::Lanes(df))) {
+        auto b0 = hn::Load(df, b.bary[0] + i), b1 = hn::Load(df, b.bary[1] + i), b2 = hn::Load(df, b.bary[2] + i);
+        if (key.perspective) {
+            b0 = hn::Mul(b0, hn::Set(df, tri.invW[0]));
+            b1 = hn::Mul(b1, hn::Set(df, tri.invW[1]));
+            b2 = hn::Mul(b2, hn::Set(df, tri.invW[2]));
+            const auto r = hn::Div(one, hn::Add(hn::Add(b0, b1), b2));
+            b1 = hn::Mul(b1, r);
+            b2 = hn::Mul(b2, r);
+        }
+        for (int k = 0; k < nv; ++k)
+            hn::Store(hn::Add(hn::Add(hn::Set(df, v0[k]), hn::Mul(b1, hn::Set(df, d1[k]))), hn::Mul(b2, hn::Set(df, d2[k]))),
+                      df, b.var[k] + i);
+    }
+    return true;
+}
+
+// --- The primary colour -----------------------------------------------------------
+bool StageColorSmooth(Block& b, int) noexcept {
+    const hn::ScalableTag<float> df;
+    const int off = b.ds->colorOffset;
+    for (int k = 0; k < 4; ++k)
+        for (int i = 0; i < BLOCK_LANES; i += static_cast<int>(hn::Lanes(df)))
+            hn::Store(Saturate(df, hn::Load(df, b.var[off + k] + i)), df, b.color[k] + i);
+    return true;
+}
+
+bool StageColorFlat(Block& b, int) noexcept {
+    const hn::ScalableTag<float> df;
+    for (int k = 0; k < 4; ++k)
+        for (int i = 0; i < BLOCK_LANES; i += static_cast<int>(hn::Lanes(df)))
+            hn::Store(hn::Set(df, b.tri->flatColor[k]), df, b.color[k] + i);
+    return true;
+}
+
+/// Per-pixel lighting, scalar lanes: the lighting equation of vertex/Lighting.h
+/// at each live lane's eye position and renormalized normal.
+bool StageLighting(Block& b, int) noexcept {
+    const DrawState& ds = *b.ds;
+    const bool negateBack = b.tri->backFacing && ds.state.twoSidedLighting;
+    for (unsigned m = b.live; m; m &= m - 1) {
+        const int l = std::countr_zero(m);
+        const float eyeP[3] = {b.var[ds.eyeOffset][l], b.var[ds.eyeOffset + 1][l], b.var[ds.eyeOffset + 2][l]};
+        float n[3] = {b.var[ds.normalOffset][l], b.var[ds.normalOffset + 1][l], b.var[ds.normalOffset + 2][l]};
+        const float len2 = n[0] * n[0] + n[1] * n[1] + n[2] * n[2];
+        const float inv = len2 > 0.0f && std::isfinite(len2) ? 1.0f / std::sqrt(len2) : 0.0f;
+        const float sign = negateBack ? -inv : inv;
+        for (float& v : n) v *= sign;
+        const float base[4] = {b.color[0][l], b.color[1][l], b.color[2][l], b.color[3][l]};
+        float c[4];
+        lightPoint(*ds.lighting, eyeP, n, base, c);
+        for (int k = 0; k < 4; ++k) b.color[k][l] = c[k];
+    }
+    return true;
+}
+
+bool StagePrimary(Block& b, int) noexcept {
+    const hn::ScalableTag<float> df;
+    for (int k = 0; k < 4; ++k)
+        for (int i = 0; i < BLOCK_LANES; i += static_cast<int>(hn::Lanes(df)))
+            hn::Store(hn::Load(df, b.color[k] + i), df, b.primary[k] + i);
+    return true;
+}
+
+// --- Texture coordinates and λ ---------------------------------------------------------
+/// 2D unit u: (s/q, t/q), the projective clip, λ per quad from its coarse differences.
+bool StageTexCoord2D(Block& b, int u) noexcept {
+    const DrawState& ds = *b.ds;
+    const int off = ds.texOffset[u];
+    const hn::ScalableTag<float> df;
+    const auto one = hn::Set(df, 1.0f);
+    const bool qClip = ds.key.qClip(u);
+    unsigned behind = 0;
+    for (int i = 0; i < BLOCK_LANES; i += static_cast<int>(hn::Lanes(df))) {
+        const auto q = hn::Load(df, b.var[off + 2] + i);
+        if (qClip) behind |= MaskBits(df, hn::Not(hn::Gt(q, hn::Zero(df))), i);
+        const auto iq = hn::Div(one, q);
+        hn::Store(hn::Mul(hn::Load(df, b.var[off] + i), iq), df, b.texS[u] + i);
+        hn::Store(hn::Mul(hn::Load(df, b.var[off + 1] + i), iq), df, b.texT[u] + i);
+    }
+    b.behind[u] = behind;
+    const Texture& tex = *ds.textures[u];
+    const float* s = b.texS[u];
+    const float* t = b.texT[u];
+    for (int q = 0; q < 4; ++q) {
+        if (!(b.live & quadLanes(q))) continue;
+        const int l0 = quadLane(q, 0), l1 = quadLane(q, 1), l2 = quadLane(q, 2);
+        b.lod[u][q] = computeLod(tex, s[l1] - s[l0], t[l1] - t[l0], s[l2] - s[l0], t[l2] - t[l0]);
+    }
+    return true;
+}
+
+/// Cube-map unit u: the direction (s, t, r) as interpolated, λ per quad (computeCubeLod).
+bool StageTexCoordCube(Block& b, int u) noexcept {
+    const DrawState& ds = *b.ds;
+    const int off = ds.texOffset[u];
+    const hn::ScalableTag<float> df;
+    for (int i = 0; i < BLOCK_LANES; i += static_cast<int>(hn::Lanes(df))) {
+        hn::Store(hn::Load(df, b.var[off] + i), df, b.texS[u] + i);
+        hn::Store(hn::Load(df, b.var[off + 1] + i), df, b.texT[u] + i);
+        hn::Store(hn::Load(df, b.var[off + 3] + i), df, b.texR[u] + i);
+    }
+    for (int q = 0; q < 4; ++q) {
+        if (!(b.live & quadLanes(q))) continue;
+        float dir[4][3];
+        for (int p = 0; p < 4; ++p) {
+            const int l = quadLane(q, p);
+            dir[p][0] = b.texS[u][l];
+            dir[p][1] = b.texT[u][l];
+            dir[p][2] = b.texR[u][l];
+        }
+        b.lod[u][q] = computeCubeLod(*ds.textures[u], dir);
+    }
+    return true;
+}
+
+// --- Sampling ------------------------------------------------------------------------------
+/// Cube maps, scalar lanes: sampleCube per live lane.
+bool StageSampleCube(Block& b, int u) noexcept {
+    const DrawState& ds = *b.ds;
+    const TextureUnitState& unit = ds.state.textureUnits[static_cast<std::size_t>(u)];
+    for (unsigned m = b.live; m; m &= m - 1) {
+        const int l = std::countr_zero(m);
+        float texel[4];
+        sampleCube(*ds.textures[u], unit, b.texS[u][l], b.texT[u][l], b.texR[u][l], b.lod[u][laneQuad(l)], texel);
+        for (int k = 0; k < 4; ++k) b.texel[k][l] = texel[k];
+    }
+    return true;
+}
+
+/// 2D textures: SampleTexture2D (ChainSample.cpp) on the block's lanes, then
+/// the projective clip's zero texels.
+bool StageSample2D(Block& b, int u) noexcept {
+    SampleTexture2D(b, u);
+    if (const unsigned behind = b.behind[u] & b.live)
+        for (unsigned m = behind; m; m &= m - 1)
+            for (int k = 0; k < 4; ++k) b.texel[k][std::countr_zero(m)] = 0.0f;
+    return true;
+}
+
+// --- Texture environments (TexEnv.h) ------------------------------------------------------
+bool StageTexEnv(Block& b, int u) noexcept {
+    const DrawState& ds = *b.ds;
+    const auto mode = static_cast<TexEnvMode>(ds.key.texEnv[u]);
+    const TextureFormat fmt = ds.textures[u]->format();
+    const bool hasColor = fmt != TextureFormat::Alpha;
+    const bool hasAlpha = fmt == TextureFormat::Alpha || fmt == TextureFormat::LuminanceAlpha || fmt == TextureFormat::RGBA;
+    const hn::ScalableTag<float> df;
+    const auto one = hn::Set(df, 1.0f);
+    for (int i = 0; i < BLOCK_LANES; i += static_cast<int>(hn::Lanes(df))) {
+        auto c0 = hn::Load(df, b.color[0] + i), c1 = hn::Load(df, b.color[1] + i), c2 = hn::Load(df, b.color[2] + i),
+             c3 = hn::Load(df, b.color[3] + i);
+        const auto t0 = hn::Load(df, b.texel[0] + i), t1 = hn::Load(df, b.texel[1] + i),
+                   t2 = hn::Load(df, b.texel[2] + i), t3 = hn::Load(df, b.texel[3] + i);
+        switch (mode) {
+        case TexEnvMode::Replace:
+            if (hasColor) c0 = t0, c1 = t1, c2 = t2;
+            if (hasAlpha) c3 = t3;
+            break;
+        case TexEnvMode::Modulate:
+            if (hasColor) c0 = hn::Mul(c0, t0), c1 = hn::Mul(c1, t1), c2 = hn::Mul(c2, t2);
+            if (hasAlpha) c3 = hn::Mul(c3, t3);
+            break;
+        case TexEnvMode::Decal:
+            if (fmt == TextureFormat::RGB) {
+                c0 = t0, c1 = t1, c2 = t2;
+            } else if (fmt == TextureFormat::RGBA) {
+                const auto ia = hn::Sub(one, t3);
+                c0 = hn::Add(hn::Mul(c0, ia), hn::Mul(t0, t3));
+                c1 = hn::Add(hn::Mul(c1, ia), hn::Mul(t1, t3));
+                c2 = hn::Add(hn::Mul(c2, ia), hn::Mul(t2, t3));
+            }
+            break;
+        case TexEnvMode::Blend:
+            if (hasColor) {
+                c0 = hn::Add(hn::Mul(c0, hn::Sub(one, t0)), hn::Mul(hn::Set(df, ds.envColor[u][0]), t0));
+                c1 = hn::Add(hn::Mul(c1, hn::Sub(one, t1)), hn::Mul(hn::Set(df, ds.envColor[u][1]), t1));
+                c2 = hn::Add(hn::Mul(c2, hn::Sub(one, t2)), hn::Mul(hn::Set(df, ds.envColor[u][2]), t2));
+            }
+            if (hasAlpha) c3 = hn::Mul(c3, t3);
+            break;
+        case TexEnvMode::Add:
+            if (hasColor) {
+                // v < 1 ? v : 1 — a NaN sum becomes 1, as in applyTexEnv.
+                const auto s0 = hn::Add(c0, t0), s1 = hn::Add(c1, t1), s2 = hn::Add(c2, t2);
+                c0 = hn::IfThenElse(hn::Lt(s0, one), s0, one);
+                c1 = hn::IfThenElse(hn::Lt(s1, one), s1, one);
+                c2 = hn::IfThenElse(hn::Lt(s2, one), s2, one);
+            }
+            if (hasAlpha) c3 = hn::Mul(c3, t3);
+            break;
+        case TexEnvMode::Combine:
+            break;
+        }
+        hn::Store(c0, df, b.color[0] + i);
+        hn::Store(c1, df, b.color[1] + i);
+        hn::Store(c2, df, b.color[2] + i);
+        hn::Store(c3, df, b.color[3] + i);
+    }
+    return true;
+}
+
+/// GL_COMBINE, scalar lanes: applyCombine per live lane.
+bool StageCombine(Block& b, int u) noexcept {
+    const DrawState& ds = *b.ds;
+    const TextureUnitState& unit = ds.state.textureUnits[static_cast<std::size_t>(u)];
+    const TextureFormat fmt = ds.textures[u]->format();
+    for (unsigned m = b.live; m; m &= m - 1) {
+        const int l = std::countr_zero(m);
+        const float texel[4] = {b.texel[0][l], b.texel[1][l], b.texel[2][l], b.texel[3][l]};
+        const float primary[4] = {b.primary[0][l], b.primary[1][l], b.primary[2][l], b.primary[3][l]};
+        float c[4] = {b.color[0][l], b.color[1][l], b.color[2][l], b.color[3][l]};
+        applyCombine(unit.combineRgb, unit.combineAlpha, fmt, texel, ds.envColor[u], primary, c);
+        for (int k = 0; k < 4; ++k) b.color[k][l] = c[k];
+    }
+    return true;
+}
+
+// --- Fog ----------------------------------------------------------------------------------------
+/// The factor f per live lane (fogFactor: LINEAR, EXP, EXP2 on |z_eye| or the
+/// radial distance, or the per-vertex factor), then C' = f·C + (1 − f)·C_fog
+/// in vectors, leaving lanes with f = 1 bit-identical (applyFog).
+bool StageFog(Block& b, int) noexcept {
+    const DrawState& ds = *b.ds;
+    const auto mode = static_cast<FogMode>(ds.key.fog);
+    const auto source = static_cast<FogSource>(ds.key.fogSource);
+    alignas(64) float f[BLOCK_LANES];
+    const hn::ScalableTag<float> df;
+    if (source == FogSource::VertexFactor) {
+        for (int i = 0; i < BLOCK_LANES; i += static_cast<int>(hn::Lanes(df)))
+            hn::Store(Saturate(df, hn::Load(df, b.var[ds.fogOffset] + i)), df, f + i);
+    } else {
+        for (int l = 0; l < BLOCK_LANES; ++l) {
+            const float z = source == FogSource::Radial
+                                ? radialDistance(b.var[ds.eyeOffset][l], b.var[ds.eyeOffset + 1][l],
+                                                 b.var[ds.eyeOffset + 2][l])
+                                : std::fabs(b.var[ds.fogOffset][l]);
+            f[l] = ((b.live >> l) & 1u) ? fogFactor(mode, z, ds.fogStart, ds.fogEnd, ds.fogDensity) : 1.0f;
+        }
+    }
+    const auto one = hn::Set(df, 1.0f);
+    for (int i = 0; i < BLOCK_LANES; i += static_cast<int>(hn::Lanes(df))) {
+        const auto fv = hn::Load(df, f + i);
+        const auto keep = hn::Eq(fv, one);
+        const auto g = hn::Sub(one, fv);
+        for (int k = 0; k < 3; ++k) {
+            const auto c = hn::Load(df, b.color[k] + i);
+            const auto fogged = hn::Add(hn::Mul(fv, c), hn::Mul(g, hn::Set(df, ds.fogColor[k])));
+            hn::Store(hn::IfThenElse(keep, c, fogged), df, b.color[k] + i);
+        }
+    }
+    return true;
+}
+
+// --- Alpha test ---------------------------------------------------------------------------------
+/// §4.1.4 on 8-bit values: toUnorm8(alpha) func alphaRef.
+bool StageAlphaTest(Block& b, int) noexcept {
+    const DrawState& ds = *b.ds;
+    const hn::ScalableTag<float> df;
+    const hn::RebindToSigned<decltype(df)> di;
+    const auto ref = hn::Set(di, static_cast<std::int32_t>(ds.alphaRef));
+    const auto func = ds.state.alphaFunc;
+    unsigned pass = 0;
+    for (int i = 0; i < BLOCK_LANES; i += static_cast<int>(hn::Lanes(df))) {
+        const auto a = Saturate(df, hn::Load(df, b.color[3] + i));
+        const auto q = hn::ConvertTo(di, hn::Add(hn::Mul(a, hn::Set(df, 255.0f)), hn::Set(df, 0.5f)));
+        pass |= MaskBits(di, Compare(func, q, ref), i);
+    }
+    b.live &= pass;
+    return b.live != 0;
+}
+
+} // namespace tessera::rast::HWY_NAMESPACE
+HWY_AFTER_NAMESPACE();

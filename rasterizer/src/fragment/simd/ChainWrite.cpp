@@ -1,0 +1,309 @@
+// The SIMD chains' writing stages (Block.h): the depth test and write, and
+// blending, dithering, conversion, logic op and write mask for every colour
+// format — vectorized for one sample per pixel without stencil; the stencil
+// test and multisampled targets run writeFragment (FragmentProgram.h), the
+// generic program's own code, on each live lane (StageWriteScalar). Per-target
+// compilation and bit-identity as in ChainShade.cpp.
+//
+// Planes are read and written per lane (a 4×4 block spans four rows of the
+// target), the arithmetic between is in vectors.
+#undef HWY_TARGET_INCLUDE
+#define HWY_TARGET_INCLUDE "fragment/simd/ChainWrite.cpp"
+#include <hwy/foreach_target.h> // IWYU pragma: keep
+
+#include "fragment/simd/ChainStages-inl.h"
+
+#include <hwy/highway.h>
+
+#include <cstring>
+
+HWY_BEFORE_NAMESPACE();
+namespace tessera::rast::HWY_NAMESPACE {
+
+namespace hn = hwy::HWY_NAMESPACE;
+
+namespace {
+
+/// Index of lane l's pixel in a plane of `rowStride` elements per row.
+inline std::size_t planeIndex(const Block& b, std::size_t rowStride, int l) noexcept {
+    return static_cast<std::size_t>(b.y0 + (l >> 2)) * rowStride + static_cast<std::size_t>(b.x0 + (l & 3));
+}
+
+/// clampDepth of DepthStencil.h: z > 0 ? (z < 1 ? z : 1) : 0, NaN → 0.
+template <class D, class V>
+HWY_INLINE V ClampDepth(D d, V z) {
+    const auto one = hn::Set(d, 1.0);
+    return hn::IfThenElseZero(hn::Gt(z, hn::Zero(d)), hn::IfThenElse(hn::Lt(z, one), z, one));
+}
+
+/// depthTestWrite for the unsigned formats: q = ⌊clamp(z)·max + ½⌋ against the stored values.
+template <class Word, int Shift>
+unsigned depthUnorm(Block& b, Word* plane, std::size_t stride, double maxValue, CompareFunc func, bool test,
+                    bool write) noexcept {
+    alignas(64) double stored[BLOCK_LANES] = {};
+    alignas(64) double q[BLOCK_LANES];
+    for (unsigned m = b.live; m; m &= m - 1) {
+        const int l = std::countr_zero(m);
+        stored[l] = static_cast<double>(plane[planeIndex(b, stride, l)] >> Shift);
+    }
+    const hn::ScalableTag<double> dd;
+    unsigned pass = 0;
+    for (int i = 0; i < BLOCK_LANES; i += static_cast<int>(hn::Lanes(dd))) {
+        const auto qv = hn::Floor(hn::Add(hn::Mul(ClampDepth(dd, hn::Load(dd, b.depth + i)), hn::Set(dd, maxValue)),
+                                          hn::Set(dd, 0.5)));
+        hn::Store(qv, dd, q + i);
+        if (test) pass |= MaskBits(dd, Compare(func, qv, hn::Load(dd, stored + i)), i);
+    }
+    if (!test) pass = b.live;
+    pass &= b.live;
+    if (write)
+        for (unsigned m = pass; m; m &= m - 1) {
+            const int l = std::countr_zero(m);
+            Word& w = plane[planeIndex(b, stride, l)];
+            const auto v = static_cast<std::uint32_t>(q[l]);
+            w = Shift ? static_cast<Word>((v << Shift) | (w & 0xFFu)) : static_cast<Word>(v);
+        }
+    return pass;
+}
+
+/// depthTestWrite for the float formats: q = (float) clamp(z) against the stored floats.
+unsigned depthFloat(Block& b, float* plane, std::size_t stride, CompareFunc func, bool test, bool write) noexcept {
+    alignas(64) float stored[BLOCK_LANES] = {};
+    alignas(64) float q[BLOCK_LANES];
+    for (unsigned m = b.live; m; m &= m - 1) {
+        const int l = std::countr_zero(m);
+        stored[l] = plane[planeIndex(b, stride, l)];
+    }
+    const hn::ScalableTag<double> dd;
+    const hn::Rebind<float, decltype(dd)> dh;
+    unsigned pass = 0;
+    for (int i = 0; i < BLOCK_LANES; i += static_cast<int>(hn::Lanes(dd))) {
+        const auto qv = hn::DemoteTo(dh, ClampDepth(dd, hn::Load(dd, b.depth + i)));
+        hn::Store(qv, dh, q + i);
+        if (test) pass |= MaskBits(dh, Compare(func, qv, hn::Load(dh, stored + i)), i);
+    }
+    if (!test) pass = b.live;
+    pass &= b.live;
+    if (write)
+        for (unsigned m = pass; m; m &= m - 1) {
+            const int l = std::countr_zero(m);
+            plane[planeIndex(b, stride, l)] = q[l];
+        }
+    return pass;
+}
+
+/// ditherThreshold of ColorPixel.h for the sixteen lanes of a block, with and without dithering.
+struct DitherTable {
+    alignas(64) float bayer[BLOCK_LANES];
+    alignas(64) float half[BLOCK_LANES];
+    DitherTable() noexcept {
+        for (int l = 0; l < BLOCK_LANES; ++l) {
+            bayer[l] = ditherThreshold(true, l & 3, l >> 2);
+            half[l] = ditherThreshold(false, l & 3, l >> 2);
+        }
+    }
+};
+
+// --- Blending (Blend.h) on vectors ------------------------------------------------------
+template <class D, class V>
+HWY_INLINE V BlendFactorV(D d, BlendFactor f, int ch, const V (&s)[4], const V (&dst)[4], const float k[4]) {
+    const auto one = hn::Set(d, 1.0f);
+    switch (f) {
+    case BlendFactor::Zero: return hn::Zero(d);
+    case BlendFactor::One: return one;
+    case BlendFactor::SrcColor: return s[ch];
+    case BlendFactor::OneMinusSrcColor: return hn::Sub(one, s[ch]);
+    case BlendFactor::DstColor: return dst[ch];
+    case BlendFactor::OneMinusDstColor: return hn::Sub(one, dst[ch]);
+    case BlendFactor::SrcAlpha: return s[3];
+    case BlendFactor::OneMinusSrcAlpha: return hn::Sub(one, s[3]);
+    case BlendFactor::DstAlpha: return dst[3];
+    case BlendFactor::OneMinusDstAlpha: return hn::Sub(one, dst[3]);
+    case BlendFactor::ConstantColor: return hn::Set(d, k[ch]);
+    case BlendFactor::OneMinusConstantColor: return hn::Sub(one, hn::Set(d, k[ch]));
+    case BlendFactor::ConstantAlpha: return hn::Set(d, k[3]);
+    case BlendFactor::OneMinusConstantAlpha: return hn::Sub(one, hn::Set(d, k[3]));
+    case BlendFactor::SrcAlphaSaturate: {
+        if (ch == 3) return one;
+        const auto inv = hn::Sub(one, dst[3]);
+        return hn::IfThenElse(hn::Lt(s[3], inv), s[3], inv);
+    }
+    }
+    return hn::Zero(d);
+}
+
+template <class V>
+HWY_INLINE V BlendEquationV(BlendEquation e, V s, V fs, V d, V fd) {
+    switch (e) {
+    case BlendEquation::Add: return hn::Add(hn::Mul(s, fs), hn::Mul(d, fd));
+    case BlendEquation::Subtract: return hn::Sub(hn::Mul(s, fs), hn::Mul(d, fd));
+    case BlendEquation::ReverseSubtract: return hn::Sub(hn::Mul(d, fd), hn::Mul(s, fs));
+    case BlendEquation::Min: return hn::IfThenElse(hn::Lt(s, d), s, d);
+    case BlendEquation::Max: return hn::IfThenElse(hn::Gt(s, d), s, d);
+    }
+    return s;
+}
+
+template <class V>
+HWY_INLINE V LogicOpV(LogicOp op, V s, V d) {
+    const hn::DFromV<V> du;
+    const auto ones = hn::Not(hn::Zero(du));
+    switch (op) {
+    case LogicOp::Clear: return hn::Zero(du);
+    case LogicOp::And: return hn::And(s, d);
+    case LogicOp::AndReverse: return hn::AndNot(d, s);
+    case LogicOp::Copy: return s;
+    case LogicOp::AndInverted: return hn::AndNot(s, d);
+    case LogicOp::Noop: return d;
+    case LogicOp::Xor: return hn::Xor(s, d);
+    case LogicOp::Or: return hn::Or(s, d);
+    case LogicOp::Nor: return hn::Not(hn::Or(s, d));
+    case LogicOp::Equiv: return hn::Not(hn::Xor(s, d));
+    case LogicOp::Invert: return hn::Not(d);
+    case LogicOp::OrReverse: return hn::Or(s, hn::Not(d));
+    case LogicOp::CopyInverted: return hn::Not(s);
+    case LogicOp::OrInverted: return hn::Or(hn::Not(s), d);
+    case LogicOp::Nand: return hn::Not(hn::And(s, d));
+    case LogicOp::Set: return ones;
+    }
+    return s;
+}
+
+} // namespace
+
+/// The depth test and write of one sample per pixel without stencil (M3G: the
+/// write happens with the test off too).
+bool StageDepth(Block& b, int) noexcept {
+    const DrawState& ds = *b.ds;
+    const DepthSurface& d = b.target->depth;
+    const bool test = ds.key.depthTest(), write = ds.key.depthWrite;
+    const CompareFunc func = ds.state.depthFunc;
+    unsigned pass;
+    switch (d.format) {
+    case DepthFormat::D16:
+        pass = depthUnorm<std::uint16_t, 0>(b, static_cast<std::uint16_t*>(d.values), d.rowStride, D16_MAX, func, test,
+                                            write);
+        break;
+    case DepthFormat::D24S8:
+        pass = depthUnorm<std::uint32_t, 8>(b, static_cast<std::uint32_t*>(d.values), d.rowStride, D24_MAX, func, test,
+                                            write);
+        break;
+    case DepthFormat::D32F:
+    case DepthFormat::D32FS8:
+    default: pass = depthFloat(b, static_cast<float*>(d.values), d.rowStride, func, test, write); break;
+    }
+    b.live = pass;
+    return pass != 0;
+}
+
+/// Every live lane passed its tests: it counts as written.
+bool StageCountWritten(Block& b, int) noexcept {
+    b.written += static_cast<std::uint64_t>(std::popcount(b.live));
+    return true;
+}
+
+/// Blending on the destination as the format reads it, conversion with the
+/// dither threshold or ½, the logic op, the write mask, the store — one sample
+/// per pixel, any colour format (ColorPixel.h's layouts).
+bool StageColorOut(Block& b, int) noexcept {
+    const DrawState& ds = *b.ds;
+    const FragmentKey& key = ds.key;
+    const ColorLayout layout = colorLayout(static_cast<ColorFormat>(key.colorFormat));
+    const ColorSurface& cs = b.target->color;
+    const auto bytes = static_cast<std::size_t>(layout.bytes);
+    auto pixel = [&](int l) {
+        return cs.pixels + static_cast<std::size_t>(b.y0 + (l >> 2)) * cs.rowStride +
+               static_cast<std::size_t>(b.x0 + (l & 3)) * bytes;
+    };
+    alignas(64) std::uint32_t old[BLOCK_LANES] = {};
+    alignas(64) std::uint32_t out[BLOCK_LANES];
+    // 32-bit pixels of a block inside the target: whole rows of four are read,
+    // and written back with the dead lanes' old values — safe, since the block
+    // lies in one tile and a tile is one thread's (TileExecutor.h).
+    const bool rows = bytes == 4 && b.x0 + 3 < b.target->width && b.y0 + 3 < b.target->height;
+    if (rows) {
+        for (int j = 0; j < 4; ++j) std::memcpy(old + 4 * j, pixel(4 * j), 16);
+    } else {
+        for (unsigned m = b.live; m; m &= m - 1) {
+            const int l = std::countr_zero(m);
+            old[l] = loadRaw(layout, pixel(l));
+        }
+    }
+    // The dither threshold depends on (x mod 4, y mod 4) only, and blocks start at multiples of 4.
+    static const DitherTable dither;
+    const float* threshold = key.dither ? dither.bayer : dither.half;
+
+    const hn::ScalableTag<float> df;
+    const hn::RebindToUnsigned<decltype(df)> du;
+    const hn::RebindToSigned<decltype(df)> di;
+    using VF = hn::Vec<decltype(df)>;
+    const bool blend = key.blending();
+    const BlendState& bs = ds.state.blend;
+    for (int i = 0; i < BLOCK_LANES; i += static_cast<int>(hn::Lanes(df))) {
+        const auto oldV = hn::Load(du, old + i);
+        VF c[4];
+        for (int k = 0; k < 4; ++k) c[k] = hn::Load(df, b.color[k] + i);
+        if (blend) {
+            VF s[4], d[4];
+            for (int k = 0; k < 4; ++k) s[k] = Saturate(df, c[k]);
+            for (int ch = 0; ch < 4; ++ch) {
+                if (layout.bits[ch]) {
+                    const auto bits = hn::And(hn::ShiftRightSame(oldV, layout.shift[ch]),
+                                              hn::Set(du, channelMax(layout, ch)));
+                    d[ch] = hn::Mul(hn::ConvertTo(df, hn::BitCast(di, bits)),
+                                    hn::Set(df, 1.0f / static_cast<float>(channelMax(layout, ch))));
+                } else {
+                    d[ch] = hn::Set(df, ch == 3 ? 1.0f : 0.0f);
+                }
+            }
+            if (layout.luminance) d[1] = d[2] = d[0];
+            for (int ch = 0; ch < 3; ++ch)
+                c[ch] = BlendEquationV(bs.colorEquation, s[ch], BlendFactorV(df, bs.srcColor, ch, s, d, ds.blendColor),
+                                       d[ch], BlendFactorV(df, bs.dstColor, ch, s, d, ds.blendColor));
+            c[3] = BlendEquationV(bs.alphaEquation, s[3], BlendFactorV(df, bs.srcAlpha, 3, s, d, ds.blendColor), d[3],
+                                  BlendFactorV(df, bs.dstAlpha, 3, s, d, ds.blendColor));
+        }
+        // packColor: q = (uint) (saturate(c)·max + t) per channel, shifted into place.
+        const auto t = hn::Load(df, threshold + i);
+        auto raw = hn::Zero(du);
+        for (int ch = 0; ch < 4; ++ch) {
+            if (!layout.bits[ch]) continue;
+            const auto q = hn::ConvertTo(
+                di, hn::Add(hn::Mul(Saturate(df, c[ch]), hn::Set(df, static_cast<float>(channelMax(layout, ch)))), t));
+            raw = hn::Or(raw, hn::ShiftLeftSame(hn::BitCast(du, q), layout.shift[ch]));
+        }
+        if (key.logic()) raw = LogicOpV(ds.state.logicOp, raw, oldV);
+        const auto bits = hn::Set(du, ds.colorWriteBits);
+        const auto stored = hn::Or(hn::AndNot(bits, oldV), hn::And(raw, bits));
+        hn::Store(rows ? hn::IfThenElse(LaneMask(du, b.live, i), stored, oldV) : stored, du, out + i);
+    }
+    if (rows) {
+        for (int j = 0; j < 4; ++j)
+            if ((b.live >> (4 * j)) & 0xFu) std::memcpy(pixel(4 * j), out + 4 * j, 16);
+    } else {
+        for (unsigned m = b.live; m; m &= m - 1) {
+            const int l = std::countr_zero(m);
+            storeRaw(layout, pixel(l), out[l]);
+        }
+    }
+    return true;
+}
+
+/// The stencil test, multisampled targets: writeFragment per live lane, the
+/// very code of the generic program.
+bool StageWriteScalar(Block& b, int) noexcept {
+    const DrawState& ds = *b.ds;
+    const unsigned samples = ds.key.samples > 1 ? firstSamples(MAX_SAMPLES) : 1u;
+    for (unsigned m = b.live; m; m &= m - 1) {
+        const int l = std::countr_zero(m);
+        const std::int64_t e[3] = {b.edge[0][l], b.edge[1][l], b.edge[2][l]};
+        const float c[4] = {b.color[0][l], b.color[1][l], b.color[2][l], b.color[3][l]};
+        if (writeFragment<GenericSpec>(*b.tri, ds, *b.target, b.x0 + (l & 3), b.y0 + (l >> 2), e, b.depth[l], samples,
+                                       c))
+            ++b.written;
+    }
+    return true;
+}
+
+} // namespace tessera::rast::HWY_NAMESPACE
+HWY_AFTER_NAMESPACE();
