@@ -56,7 +56,17 @@ bool BuildChain(FragmentProgram& program) {
     const FragmentKey& k = program.key;
     if (k.sampleCoverage) return false;
     Chain c;
-    c.add(&StageInterpolate);
+    const bool depthStage = k.depthTest() || k.depthWrite;
+    const bool scalarWrite = k.stencil || k.samples > 1;
+    // Early depth: with nothing between shading and the depth test that can
+    // reject a fragment (alpha test) or that must see it first (stencil), the
+    // test and write move ahead of interpolation — the same pixels, the same
+    // values (depth depends on nothing later), but blocks hidden behind what is
+    // drawn end before they are shaded.
+    const bool earlyDepth = depthStage && !scalarWrite && !k.alphaTest();
+    if (depthStage || k.stencil) c.add(&StageInterpolateDepth);
+    if (earlyDepth) c.add(&StageDepth);
+    if (k.color) c.add(&StageInterpolate);
     if (k.color) {
         c.add(k.smooth ? &StageColorSmooth : &StageColorFlat);
         if (k.perPixelLighting) c.add(&StageLighting);
@@ -78,10 +88,10 @@ bool BuildChain(FragmentProgram& program) {
         if (k.fog != 0) c.add(&StageFog);
     }
     if (k.alphaTest()) c.add(&StageAlphaTest);
-    if (k.stencil || k.samples > 1) {
+    if (scalarWrite) {
         c.add(&StageWriteScalar);
     } else {
-        if (k.depthTest() || k.depthWrite) c.add(&StageDepth);
+        if (depthStage && !earlyDepth) c.add(&StageDepth);
         c.add(&StageCountWritten);
         if (k.hasColor()) c.add(&StageColorOut);
     }

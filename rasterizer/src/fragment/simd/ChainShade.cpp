@@ -29,17 +29,13 @@ namespace hn = hwy::HWY_NAMESPACE;
 // --- Interpolation ------------------------------------------------------------
 // λ_i = E_i / (2·area) in double; depth = Σ λ_i z_i + offset; the float weights
 // b_i = λ_i (· 1/w_i, normalized, with perspective); var = v0 + b1·(v1 − v0) + b2·(v2 − v0).
-bool StageInterpolate(Block& b, int) noexcept {
-    const SetupTriangle& tri = *b.tri;
-    const DrawState& ds = *b.ds;
-    const FragmentKey& key = ds.key;
-    const bool needDepth = key.stencil || key.depthTest() || key.depthWrite;
-    const int nv = ds.varyingCount;
-    const bool varyings = key.color && nv > 0;
+// Depth comes first, alone, so that an early depth test can end a block
+// before anything else is interpolated (Chain.cpp).
 
+bool StageInterpolateDepth(Block& b, int) noexcept {
+    const SetupTriangle& tri = *b.tri;
     const hn::ScalableTag<double> dd;
     const hn::Rebind<std::int64_t, decltype(dd)> di;
-    const hn::Rebind<float, decltype(dd)> dh;
     const auto inv = hn::Set(dd, tri.invArea2);
     const auto z0 = hn::Set(dd, tri.z[0]), z1 = hn::Set(dd, tri.z[1]), z2 = hn::Set(dd, tri.z[2]);
     const auto off = hn::Set(dd, tri.depthOffset);
@@ -47,16 +43,27 @@ bool StageInterpolate(Block& b, int) noexcept {
         const auto l0 = hn::Mul(hn::ConvertTo(dd, hn::Load(di, b.edge[0] + i)), inv);
         const auto l1 = hn::Mul(hn::ConvertTo(dd, hn::Load(di, b.edge[1] + i)), inv);
         const auto l2 = hn::Mul(hn::ConvertTo(dd, hn::Load(di, b.edge[2] + i)), inv);
-        if (needDepth)
-            hn::Store(hn::Add(hn::Add(hn::Add(hn::Mul(l0, z0), hn::Mul(l1, z1)), hn::Mul(l2, z2)), off), dd,
-                      b.depth + i);
-        if (varyings) {
-            hn::Store(hn::DemoteTo(dh, l0), dh, b.bary[0] + i);
-            hn::Store(hn::DemoteTo(dh, l1), dh, b.bary[1] + i);
-            hn::Store(hn::DemoteTo(dh, l2), dh, b.bary[2] + i);
-        }
+        hn::Store(hn::Add(hn::Add(hn::Add(hn::Mul(l0, z0), hn::Mul(l1, z1)), hn::Mul(l2, z2)), off), dd, b.depth + i);
     }
-    if (!varyings) return true;
+    return true;
+}
+
+bool StageInterpolate(Block& b, int) noexcept {
+    const SetupTriangle& tri = *b.tri;
+    const DrawState& ds = *b.ds;
+    const FragmentKey& key = ds.key;
+    const int nv = ds.varyingCount;
+    if (nv == 0) return true;
+
+    const hn::ScalableTag<double> dd;
+    const hn::Rebind<std::int64_t, decltype(dd)> di;
+    const hn::Rebind<float, decltype(dd)> dh;
+    const auto inv = hn::Set(dd, tri.invArea2);
+    for (int i = 0; i < BLOCK_LANES; i += static_cast<int>(hn::Lanes(dd))) {
+        hn::Store(hn::DemoteTo(dh, hn::Mul(hn::ConvertTo(dd, hn::Load(di, b.edge[0] + i)), inv)), dh, b.bary[0] + i);
+        hn::Store(hn::DemoteTo(dh, hn::Mul(hn::ConvertTo(dd, hn::Load(di, b.edge[1] + i)), inv)), dh, b.bary[1] + i);
+        hn::Store(hn::DemoteTo(dh, hn::Mul(hn::ConvertTo(dd, hn::Load(di, b.edge[2] + i)), inv)), dh, b.bary[2] + i);
+    }
 
     const hn::ScalableTag<float> df;
     const float* v0 = tri.varyings;

@@ -76,6 +76,7 @@ HWY_INLINE auto Compare(CompareFunc f, V incoming, V reference) -> decltype(hn::
 }
 
 // ChainShade.cpp
+bool StageInterpolateDepth(Block& b, int) noexcept;
 bool StageInterpolate(Block& b, int) noexcept;
 bool StageColorSmooth(Block& b, int) noexcept;
 bool StageColorFlat(Block& b, int) noexcept;

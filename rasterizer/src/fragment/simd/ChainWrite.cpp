@@ -37,15 +37,52 @@ HWY_INLINE V ClampDepth(D d, V z) {
 }
 
 /// depthTestWrite for the unsigned formats: q = ⌊clamp(z)·max + ½⌋ against the stored values.
+/// Whether the block's sixteen pixels are all inside the target: then plane
+/// rows of four are read, and written back with the dead lanes' old values —
+/// safe, since the block lies in one tile and a tile is one thread's (TileExecutor.h).
+inline bool wholeRows(const Block& b) noexcept {
+    return b.x0 + 3 < b.target->width && b.y0 + 3 < b.target->height;
+}
+
+/// The block's values of a plane, by rows when it can (wholeRows), else the live lanes'.
+template <class Word>
+void loadPlane(const Block& b, const Word* plane, std::size_t stride, bool rows, Word (&out)[BLOCK_LANES]) noexcept {
+    if (rows) {
+        for (int j = 0; j < 4; ++j) std::memcpy(out + 4 * j, plane + planeIndex(b, stride, 4 * j), 4 * sizeof(Word));
+        return;
+    }
+    for (unsigned m = b.live; m; m &= m - 1) {
+        const int l = std::countr_zero(m);
+        out[l] = plane[planeIndex(b, stride, l)];
+    }
+}
+
+/// Writes `values` to the lanes in `lanes` (by rows with wholeRows: `values`
+/// must then hold the old contents in the other lanes).
+template <class Word>
+void storePlane(const Block& b, Word* plane, std::size_t stride, bool rows, unsigned lanes,
+                const Word (&values)[BLOCK_LANES]) noexcept {
+    if (rows) {
+        for (int j = 0; j < 4; ++j)
+            if ((lanes >> (4 * j)) & 0xFu)
+                std::memcpy(plane + planeIndex(b, stride, 4 * j), values + 4 * j, 4 * sizeof(Word));
+        return;
+    }
+    for (unsigned m = lanes; m; m &= m - 1) {
+        const int l = std::countr_zero(m);
+        plane[planeIndex(b, stride, l)] = values[l];
+    }
+}
+
 template <class Word, int Shift>
 unsigned depthUnorm(Block& b, Word* plane, std::size_t stride, double maxValue, CompareFunc func, bool test,
                     bool write) noexcept {
-    alignas(64) double stored[BLOCK_LANES] = {};
+    const bool rows = wholeRows(b);
+    Word words[BLOCK_LANES] = {};
+    loadPlane(b, plane, stride, rows, words);
+    alignas(64) double stored[BLOCK_LANES];
     alignas(64) double q[BLOCK_LANES];
-    for (unsigned m = b.live; m; m &= m - 1) {
-        const int l = std::countr_zero(m);
-        stored[l] = static_cast<double>(plane[planeIndex(b, stride, l)] >> Shift);
-    }
+    for (int l = 0; l < BLOCK_LANES; ++l) stored[l] = static_cast<double>(words[l] >> Shift);
     const hn::ScalableTag<double> dd;
     unsigned pass = 0;
     for (int i = 0; i < BLOCK_LANES; i += static_cast<int>(hn::Lanes(dd))) {
@@ -56,24 +93,23 @@ unsigned depthUnorm(Block& b, Word* plane, std::size_t stride, double maxValue, 
     }
     if (!test) pass = b.live;
     pass &= b.live;
-    if (write)
-        for (unsigned m = pass; m; m &= m - 1) {
-            const int l = std::countr_zero(m);
-            Word& w = plane[planeIndex(b, stride, l)];
-            const auto v = static_cast<std::uint32_t>(q[l]);
-            w = Shift ? static_cast<Word>((v << Shift) | (w & 0xFFu)) : static_cast<Word>(v);
+    if (write && pass) {
+        for (int l = 0; l < BLOCK_LANES; ++l) {
+            const auto v = static_cast<std::uint32_t>(q[l]); // stencil bits (D24S8's low byte) kept
+            const auto w = Shift ? static_cast<Word>((v << Shift) | (words[l] & 0xFFu)) : static_cast<Word>(v);
+            words[l] = (pass >> l) & 1u ? w : words[l];
         }
+        storePlane(b, plane, stride, rows, pass, words);
+    }
     return pass;
 }
 
 /// depthTestWrite for the float formats: q = (float) clamp(z) against the stored floats.
 unsigned depthFloat(Block& b, float* plane, std::size_t stride, CompareFunc func, bool test, bool write) noexcept {
+    const bool rows = wholeRows(b);
     alignas(64) float stored[BLOCK_LANES] = {};
     alignas(64) float q[BLOCK_LANES];
-    for (unsigned m = b.live; m; m &= m - 1) {
-        const int l = std::countr_zero(m);
-        stored[l] = plane[planeIndex(b, stride, l)];
-    }
+    loadPlane(b, plane, stride, rows, stored);
     const hn::ScalableTag<double> dd;
     const hn::Rebind<float, decltype(dd)> dh;
     unsigned pass = 0;
@@ -84,11 +120,10 @@ unsigned depthFloat(Block& b, float* plane, std::size_t stride, CompareFunc func
     }
     if (!test) pass = b.live;
     pass &= b.live;
-    if (write)
-        for (unsigned m = pass; m; m &= m - 1) {
-            const int l = std::countr_zero(m);
-            plane[planeIndex(b, stride, l)] = q[l];
-        }
+    if (write && pass) {
+        for (int l = 0; l < BLOCK_LANES; ++l) stored[l] = (pass >> l) & 1u ? q[l] : stored[l];
+        storePlane(b, plane, stride, rows, pass, stored);
+    }
     return pass;
 }
 
@@ -217,10 +252,8 @@ bool StageColorOut(Block& b, int) noexcept {
     };
     alignas(64) std::uint32_t old[BLOCK_LANES] = {};
     alignas(64) std::uint32_t out[BLOCK_LANES];
-    // 32-bit pixels of a block inside the target: whole rows of four are read,
-    // and written back with the dead lanes' old values — safe, since the block
-    // lies in one tile and a tile is one thread's (TileExecutor.h).
-    const bool rows = bytes == 4 && b.x0 + 3 < b.target->width && b.y0 + 3 < b.target->height;
+    // 32-bit pixels: by rows (wholeRows).
+    const bool rows = bytes == 4 && wholeRows(b);
     if (rows) {
         for (int j = 0; j < 4; ++j) std::memcpy(old + 4 * j, pixel(4 * j), 16);
     } else {
