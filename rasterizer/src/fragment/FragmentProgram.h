@@ -95,6 +95,27 @@ struct GenericSpec {
     static bool coverageMask(const FragmentKey& k) noexcept { return k.coverageMask; }
 };
 
+/// The varyings of `tri` that are the same at its three vertices and are no
+/// texture coordinate, as bits: they are v0 at every pixel, taken as they are
+/// rather than interpolated. Inside the triangle the interpolation gives v0
+/// anyway but for the sign of a zero (or a NaN where the weights overflow);
+/// texture coordinates are left to it because λ reads them at helper pixels
+/// outside the triangle too. Both the generic program and the SIMD chains
+/// decide so, the chains skipping interpolation when every varying is constant.
+inline std::uint32_t constantVaryings(const SetupTriangle& tri, const DrawState& ds) noexcept {
+    const int nv = ds.varyingCount;
+    const float* v0 = tri.varyings;
+    const float* v1 = v0 + nv;
+    const float* v2 = v1 + nv;
+    std::uint32_t texture = 0;
+    for (int u = 0; u < MAX_TEXTURE_UNITS; ++u)
+        if (ds.texOffset[u] >= 0) texture |= (ds.textures[u]->isCube() ? 0xFu : 0x7u) << ds.texOffset[u];
+    std::uint32_t constant = 0;
+    for (int k = 0; k < nv; ++k)
+        if (v0[k] == v1[k] && v0[k] == v2[k]) constant |= 1u << k;
+    return constant & ~texture;
+}
+
 /// The per-sample part of one fragment at (px, py) in GLES 1.1 order: stencil
 /// test, depth test and write, blending, dithering and conversion, logic op,
 /// write mask and store, for each sample in `samples`; `c` is the fragment's
@@ -207,6 +228,7 @@ inline void shadeQuad(const SetupTriangle& tri, const DrawState& ds, const Surfa
     const bool needDepth = Spec::stencil(key) || Spec::depthTest(key) || Spec::depthWrite(key);
     double depth[4] = {};
     float var[4][MAX_VARYINGS];
+    const std::uint32_t constant = Spec::color(key) ? constantVaryings(tri, ds) : 0u;
     for (int p = 0; p < 4; ++p) {
         const double l0 = static_cast<double>(e[p][0]) * tri.invArea2;
         const double l1 = static_cast<double>(e[p][1]) * tri.invArea2;
@@ -227,10 +249,12 @@ inline void shadeQuad(const SetupTriangle& tri, const DrawState& ds, const Surfa
         // but exact for an attribute that is constant over the triangle (the float
         // weights need not sum to exactly 1, and a constant fog distance exactly at
         // a LINEAR start == end step must not flicker across pixels).
+        // Constant ones (but texture coordinates) are v0 itself (constantVaryings).
         const float* v0 = tri.varyings;
         const float* v1 = v0 + nv;
         const float* v2 = v1 + nv;
-        for (int k = 0; k < nv; ++k) var[p][k] = v0[k] + b1 * (v1[k] - v0[k]) + b2 * (v2[k] - v0[k]);
+        for (int k = 0; k < nv; ++k)
+            var[p][k] = (constant >> k) & 1u ? v0[k] : v0[k] + b1 * (v1[k] - v0[k]) + b2 * (v2[k] - v0[k]);
     }
 
     // --- Texture coordinates and λ per unit, from the quad's differences ---------

@@ -54,6 +54,14 @@ bool StageInterpolate(Block& b, int) noexcept {
     const FragmentKey& key = ds.key;
     const int nv = ds.varyingCount;
     if (nv == 0) return true;
+    const hn::ScalableTag<float> df;
+    const float* v0 = tri.varyings;
+    const std::uint32_t constant = constantVaryings(tri, ds);
+    for (int k = 0; k < nv; ++k)
+        if ((constant >> k) & 1u)
+            for (int i = 0; i < BLOCK_LANES; i += static_cast<int>(hn::Lanes(df)))
+                hn::Store(hn::Set(df, v0[k]), df, b.var[k] + i);
+    if (constant == (nv >= 32 ? ~0u : (1u << nv) - 1u)) return true; // nothing varies: no weights needed
 
     const hn::ScalableTag<double> dd;
     const hn::Rebind<std::int64_t, decltype(dd)> di;
@@ -65,8 +73,6 @@ bool StageInterpolate(Block& b, int) noexcept {
         hn::Store(hn::DemoteTo(dh, hn::Mul(hn::ConvertTo(dd, hn::Load(di, b.edge[2] + i)), inv)), dh, b.bary[2] + i);
     }
 
-    const hn::ScalableTag<float> df;
-    const float* v0 = tri.varyings;
     const float* v1 = v0 + nv;
     const float* v2 = v1 + nv;
     float d1[MAX_BLOCK_VARYINGS], d2[MAX_BLOCK_VARYINGS];
@@ -86,8 +92,10 @@ bool StageInterpolate(Block& b, int) noexcept {
             b2 = hn::Mul(b2, r);
         }
         for (int k = 0; k < nv; ++k)
-            hn::Store(hn::Add(hn::Add(hn::Set(df, v0[k]), hn::Mul(b1, hn::Set(df, d1[k]))), hn::Mul(b2, hn::Set(df, d2[k]))),
-                      df, b.var[k] + i);
+            if (!((constant >> k) & 1u))
+                hn::Store(hn::Add(hn::Add(hn::Set(df, v0[k]), hn::Mul(b1, hn::Set(df, d1[k]))),
+                                  hn::Mul(b2, hn::Set(df, d2[k]))),
+                          df, b.var[k] + i);
     }
     return true;
 }

@@ -44,6 +44,27 @@ inline bool wholeRows(const Block& b) noexcept {
     return b.x0 + 3 < b.target->width && b.y0 + 3 < b.target->height;
 }
 
+#if HWY_TARGET != HWY_SCALAR
+/// Lanes [i, i + N) of a block's 32-bit pixels, read straight from the plane
+/// as rows of four (`row0` the block's first row, `stride` bytes apart): one
+/// 128-bit load per row, combined — not through an array, whose four 16-byte
+/// stores a 64-byte load could not forward from.
+template <class D>
+HWY_INLINE hn::Vec<D> LoadRows(D d, const std::uint8_t* row0, std::size_t stride, int i) {
+    using T = hn::TFromD<D>;
+    const hn::Full128<T> d4;
+    auto row = [&](int j) { return hn::LoadU(d4, reinterpret_cast<const T*>(row0 + static_cast<std::size_t>(j) * stride)); };
+    if constexpr (hn::MaxLanes(D()) == 16) {
+        const hn::Half<D> dh;
+        return hn::Combine(d, hn::Combine(dh, row(3), row(2)), hn::Combine(dh, row(1), row(0)));
+    } else if constexpr (hn::MaxLanes(D()) == 8) {
+        return hn::Combine(d, row(i / 4 + 1), row(i / 4));
+    } else {
+        return row(i / 4);
+    }
+}
+#endif
+
 /// The block's values of a plane, by rows when it can (wholeRows), else the live lanes'.
 template <class Word>
 void loadPlane(const Block& b, const Word* plane, std::size_t stride, bool rows, Word (&out)[BLOCK_LANES]) noexcept {
@@ -253,10 +274,8 @@ bool StageColorOut(Block& b, int) noexcept {
     alignas(64) std::uint32_t old[BLOCK_LANES] = {};
     alignas(64) std::uint32_t out[BLOCK_LANES];
     // 32-bit pixels: by rows (wholeRows).
-    const bool rows = bytes == 4 && wholeRows(b);
-    if (rows) {
-        for (int j = 0; j < 4; ++j) std::memcpy(old + 4 * j, pixel(4 * j), 16);
-    } else {
+    const bool rows = bytes == 4 && wholeRows(b) && HWY_TARGET != HWY_SCALAR; // one-lane vectors have no rows
+    if (!rows) {
         for (unsigned m = b.live; m; m &= m - 1) {
             const int l = std::countr_zero(m);
             old[l] = loadRaw(layout, pixel(l));
@@ -273,7 +292,11 @@ bool StageColorOut(Block& b, int) noexcept {
     const bool blend = key.blending();
     const BlendState& bs = ds.state.blend;
     for (int i = 0; i < BLOCK_LANES; i += static_cast<int>(hn::Lanes(df))) {
+#if HWY_TARGET == HWY_SCALAR
         const auto oldV = hn::Load(du, old + i);
+#else
+        const auto oldV = rows ? LoadRows(du, pixel(0), cs.rowStride, i) : hn::Load(du, old + i);
+#endif
         VF c[4];
         for (int k = 0; k < 4; ++k) c[k] = hn::Load(df, b.color[k] + i);
         if (blend) {
