@@ -61,6 +61,8 @@ struct Rasterizer::Impl {
 
     /// Triangles set up per group on the submitting thread between budget checks.
     static constexpr int SERIAL_GROUP = 1024;
+    /// Triangles set up per group on the workers between budget checks (some 8 MB of set-up triangles at most).
+    static constexpr int PARALLEL_GROUP = 16384;
 
     RasterizerOptions options;
     TileExecutor executor;
@@ -330,10 +332,13 @@ void Rasterizer::Impl::setupTask(void* self, int task, int thread) noexcept {
     Impl& impl = *static_cast<Impl*>(self);
     const int k0 = impl.groupFirst + task * impl.chunkTriangles;
     const int k1 = std::min(impl.groupEnd, k0 + impl.chunkTriangles);
-    auto& out = impl.chunkItems[static_cast<std::size_t>(task)];
+    // The chunk's list and counts are worked on here and stored back at the end:
+    // the chunks' vector headers and counts sit side by side, and a worker
+    // writing them per triangle would share cache lines with the others.
+    std::vector<SetupItem> out = std::move(impl.chunkItems[static_cast<std::size_t>(task)]);
     out.clear();
-    impl.chunkCounts[static_cast<std::size_t>(task)] = SetupCounts{};
-    SetupCounts& counts = impl.chunkCounts[static_cast<std::size_t>(task)];
+    out.reserve(static_cast<std::size_t>(impl.chunkTriangles)); // kept from draw to draw: no allocation once warm
+    SetupCounts counts;
     if (k0 < k1) setupRange(impl.job, k0, k1, impl.scene.workerArena(thread), out, counts);
     // The binning half that needs no shared state: which tiles each triangle
     // touches, collected per tile for this chunk (see Scene::tilesOf).
@@ -346,6 +351,8 @@ void Rasterizer::Impl::setupTask(void* self, int task, int thread) noexcept {
         if (entries > 0) ++counts.binned;
         else ++counts.culledLate;
     }
+    impl.chunkItems[static_cast<std::size_t>(task)] = std::move(out);
+    impl.chunkCounts[static_cast<std::size_t>(task)] = counts;
 }
 
 void Rasterizer::Impl::mergeTask(void* self, int tile, int) noexcept {
@@ -354,7 +361,7 @@ void Rasterizer::Impl::mergeTask(void* self, int tile, int) noexcept {
     const int tiles = impl.scene.tileCount();
     for (int c = 0; c < impl.parallelTasks; ++c) {
         auto& list = impl.chunkTiles[static_cast<std::size_t>(c) * tiles + tile];
-        for (const SetupTriangle* tri : list) impl.scene.appendToTile(tile, tri);
+        impl.scene.appendToTile(tile, list);
         list.clear();
     }
 }
@@ -403,7 +410,11 @@ void Rasterizer::Impl::draw(const DrawCommand& cmd) {
     job = {&cmd, ds, verts, &transform, clipRect};
     const int tasks = parallel ? 4 * executor.threadCount() : 1;
     parallelTasks = tasks;
-    chunkTriangles = parallel ? 256 : SERIAL_GROUP;
+    // A parallel group costs two trips through the workers (setup, merge), so
+    // groups are as large as the budget check between them allows: up to
+    // PARALLEL_GROUP triangles (more with many workers), split evenly over the tasks.
+    chunkTriangles = parallel ? std::min(std::max(256, PARALLEL_GROUP / tasks), (triangles + tasks - 1) / tasks)
+                              : SERIAL_GROUP;
     chunkItems.resize(static_cast<std::size_t>(tasks));
     chunkCounts.resize(static_cast<std::size_t>(tasks));
     if (parallel) chunkTiles.resize(static_cast<std::size_t>(tasks) * static_cast<std::size_t>(scene.tileCount()));

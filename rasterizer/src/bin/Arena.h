@@ -21,7 +21,9 @@
 
 namespace tessera::rast {
 
-class Arena {
+// Cache-line aligned: the workers' arenas sit side by side (Scene), and each
+// allocation writes mOffset — unaligned, two workers would share a line.
+class alignas(64) Arena {
 public:
     static constexpr std::size_t BLOCK_SIZE = std::size_t{1} << 20; // 1 MiB
 

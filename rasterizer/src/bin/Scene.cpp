@@ -103,6 +103,27 @@ void Scene::appendToTile(int tile, const SetupTriangle* tri) {
     bin.push_back({BinOp::Triangle, tri});
 }
 
+void Scene::appendToTile(int tile, const std::vector<const SetupTriangle*>& tris) {
+    if (tris.empty()) return;
+    // On locals, stored back once: neighbouring tiles' bins, last states and
+    // counters sit side by side, and the workers merge neighbouring tiles.
+    const auto t = static_cast<std::size_t>(tile);
+    std::vector<BinEntry> bin = std::move(mBins[t]);
+    const DrawState* last = mTileState[t];
+    std::uint64_t states = 0;
+    for (const SetupTriangle* tri : tris) {
+        if (last != tri->draw) {
+            bin.push_back({BinOp::SetState, tri->draw});
+            last = tri->draw;
+            ++states;
+        }
+        bin.push_back({BinOp::Triangle, tri});
+    }
+    mBins[t] = std::move(bin);
+    mTileState[t] = last;
+    mTileStateCommands[t] += states;
+}
+
 int Scene::binTriangle(const SetupTriangle* tri) {
     return forEachTile(tri, [&](int tile) { appendToTile(tile, tri); });
 }

@@ -80,6 +80,8 @@ public:
     // appended in submission order, one thread per tile at a time.
     int tilesOf(const SetupTriangle* tri, std::vector<const SetupTriangle*>* perTile) const;
     void appendToTile(int tile, const SetupTriangle* tri);
+    /// appendToTile for each of `tris`, in order.
+    void appendToTile(int tile, const std::vector<const SetupTriangle*>& tris);
     int binClear(const ClearCommand* clear);
 
     int tileCount() const noexcept { return mTilesX * mTilesY; }
