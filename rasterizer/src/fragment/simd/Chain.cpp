@@ -57,13 +57,13 @@ bool BuildChain(FragmentProgram& program) {
     if (k.sampleCoverage) return false;
     Chain c;
     const bool depthStage = k.depthTest() || k.depthWrite;
-    const bool scalarWrite = k.stencil || k.samples > 1;
+    const bool scalarWrite = k.samples > 1;
     // Early depth: with nothing between shading and the depth test that can
     // reject a fragment (alpha test) or that must see it first (stencil), the
     // test and write move ahead of interpolation — the same pixels, the same
     // values (depth depends on nothing later), but blocks hidden behind what is
     // drawn end before they are shaded.
-    const bool earlyDepth = depthStage && !scalarWrite && !k.alphaTest();
+    const bool earlyDepth = depthStage && !scalarWrite && !k.alphaTest() && !k.stencil;
     if (depthStage || k.stencil) c.add(&StageInterpolateDepth);
     if (earlyDepth) c.add(&StageDepth);
     if (k.color) c.add(&StageInterpolate);
@@ -91,7 +91,8 @@ bool BuildChain(FragmentProgram& program) {
     if (scalarWrite) {
         c.add(&StageWriteScalar);
     } else {
-        if (depthStage && !earlyDepth) c.add(&StageDepth);
+        if (k.stencil) c.add(&StageStencilDepth);
+        else if (depthStage && !earlyDepth) c.add(&StageDepth);
         c.add(&StageCountWritten);
         if (k.hasColor()) c.add(&StageColorOut);
     }

@@ -95,6 +95,7 @@ bool StageAlphaTest(Block& b, int) noexcept;
 void SampleTexture2D(Block& b, int unit) noexcept;
 // ChainWrite.cpp
 bool StageDepth(Block& b, int) noexcept;
+bool StageStencilDepth(Block& b, int) noexcept;
 bool StageCountWritten(Block& b, int) noexcept;
 bool StageColorOut(Block& b, int) noexcept;
 bool StageWriteScalar(Block& b, int) noexcept;

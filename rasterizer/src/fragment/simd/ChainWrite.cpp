@@ -252,6 +252,123 @@ bool StageDepth(Block& b, int) noexcept {
     return pass != 0;
 }
 
+namespace {
+
+/// applyStencilOp of DepthStencil.h on eight-bit values held in 32-bit lanes.
+template <class V>
+HWY_INLINE V StencilOpV(StencilOp op, V s, V ref) {
+    const hn::DFromV<V> d;
+    const auto one = hn::Set(d, 1), byte = hn::Set(d, 255);
+    switch (op) {
+    case StencilOp::Keep: return s;
+    case StencilOp::Zero: return hn::Zero(d);
+    case StencilOp::Replace: return ref;
+    case StencilOp::Incr: return hn::Min(hn::Add(s, one), byte);
+    case StencilOp::Decr: return hn::Max(hn::Sub(s, one), hn::Zero(d));
+    case StencilOp::IncrWrap: return hn::And(hn::Add(s, one), byte);
+    case StencilOp::DecrWrap: return hn::And(hn::Sub(s, one), byte);
+    case StencilOp::Invert: return hn::AndNot(s, byte);
+    }
+    return s;
+}
+
+/// The quantized depths of the block (depthTestWrite's), as 32-bit words for
+/// D24S8 (q, unshifted) or float bits for D32FS8, and the lanes whose depth
+/// test passes against `stored` (all lanes without a test).
+template <bool Float>
+unsigned depthQuantized(const Block& b, const std::uint32_t (&stored)[BLOCK_LANES], CompareFunc func, bool test,
+                        std::uint32_t (&q)[BLOCK_LANES]) noexcept {
+    const hn::ScalableTag<double> dd;
+    const hn::Rebind<float, decltype(dd)> dh;
+    unsigned pass = 0;
+    alignas(64) double qd[BLOCK_LANES];
+    alignas(64) float qf[BLOCK_LANES];
+    alignas(64) double sd[BLOCK_LANES];
+    alignas(64) float sf[BLOCK_LANES];
+    for (int l = 0; l < BLOCK_LANES; ++l) {
+        if constexpr (Float) std::memcpy(&sf[l], &stored[l], 4);
+        else sd[l] = static_cast<double>(stored[l] >> 8);
+    }
+    for (int i = 0; i < BLOCK_LANES; i += static_cast<int>(hn::Lanes(dd))) {
+        const auto z = ClampDepth(dd, hn::Load(dd, b.depth + i));
+        if constexpr (Float) {
+            const auto qv = hn::DemoteTo(dh, z);
+            hn::Store(qv, dh, qf + i);
+            if (test) pass |= MaskBits(dh, Compare(func, qv, hn::Load(dh, sf + i)), i);
+        } else {
+            const auto qv = hn::Floor(hn::Add(hn::Mul(z, hn::Set(dd, D24_MAX)), hn::Set(dd, 0.5)));
+            hn::Store(qv, dd, qd + i);
+            if (test) pass |= MaskBits(dd, Compare(func, qv, hn::Load(dd, sd + i)), i);
+        }
+    }
+    for (int l = 0; l < BLOCK_LANES; ++l) {
+        if constexpr (Float) std::memcpy(&q[l], &qf[l], 4);
+        else q[l] = static_cast<std::uint32_t>(qd[l]);
+    }
+    return test ? pass : 0xFFFFu;
+}
+
+} // namespace
+
+/// The stencil test with the depth test and write (§4.1.5), one sample per
+/// pixel: writeFragment's sequence on vectors. The stencil value is replaced
+/// by the face's fail, depth-fail or depth-pass operation under the write mask
+/// (KEEP, or a zero mask, leave it as it was); depth is written where both pass.
+bool StageStencilDepth(Block& b, int) noexcept {
+    const DrawState& ds = *b.ds;
+    const FragmentKey& key = ds.key;
+    const Surfaces& t = *b.target;
+    const int f = b.tri->backFacing ? 1 : 0;
+    const StencilFaceState& face = b.tri->backFacing ? ds.state.stencil.back : ds.state.stencil.front;
+    const bool d24 = t.depth.format == DepthFormat::D24S8;
+    const bool rows = wholeRows(b);
+    // The depth words (D24S8: depth << 8 | stencil; D32FS8: float bits) and the stencil values.
+    std::uint32_t words[BLOCK_LANES] = {};
+    loadPlane(b, static_cast<const std::uint32_t*>(t.depth.values), t.depth.rowStride, rows, words);
+    std::uint8_t stencil8[BLOCK_LANES] = {};
+    if (!d24) loadPlane(b, t.stencil.values, t.stencil.rowStride, rows, stencil8);
+    alignas(64) std::int32_t sv[BLOCK_LANES];
+    for (int l = 0; l < BLOCK_LANES; ++l) sv[l] = d24 ? static_cast<std::int32_t>(words[l] & 0xFFu) : stencil8[l];
+
+    std::uint32_t q[BLOCK_LANES];
+    const unsigned depthPass = d24 ? depthQuantized<false>(b, words, ds.state.depthFunc, key.depthTest(), q)
+                                   : depthQuantized<true>(b, words, ds.state.depthFunc, key.depthTest(), q);
+
+    const hn::ScalableTag<std::int32_t> di;
+    const auto ref = hn::Set(di, ds.stencilRef[f]);
+    const auto valueMask = hn::Set(di, ds.stencilValueMask[f]);
+    const auto writeMask = hn::Set(di, ds.stencilWriteMask[f]);
+    const auto refMasked = hn::And(ref, valueMask);
+    alignas(64) std::int32_t next[BLOCK_LANES];
+    unsigned stencilPass = 0;
+    for (int i = 0; i < BLOCK_LANES; i += static_cast<int>(hn::Lanes(di))) {
+        const auto s = hn::Load(di, sv + i);
+        const auto sp = Compare(face.func, refMasked, hn::And(s, valueMask));
+        stencilPass |= MaskBits(di, sp, i);
+        const auto zp = LaneMask(di, depthPass, i);
+        const auto v = hn::IfThenElse(sp, hn::IfThenElse(zp, StencilOpV(face.depthPass, s, ref), StencilOpV(face.depthFail, s, ref)),
+                                      StencilOpV(face.fail, s, ref));
+        hn::Store(hn::Or(hn::AndNot(writeMask, s), hn::And(v, writeMask)), di, next + i);
+    }
+    const unsigned pass = stencilPass & depthPass & b.live;
+    const bool depthWrite = key.depthWrite;
+    for (unsigned m = b.live; m; m &= m - 1) { // dead lanes keep what they hold (rows are written whole)
+        const int l = std::countr_zero(m);
+        const bool writesDepth = depthWrite && ((pass >> l) & 1u);
+        if (d24) {
+            const std::uint32_t depthBits = writesDepth ? q[l] << 8 : words[l] & ~0xFFu;
+            words[l] = depthBits | static_cast<std::uint32_t>(next[l]);
+        } else {
+            if (writesDepth) words[l] = q[l];
+            stencil8[l] = static_cast<std::uint8_t>(next[l]);
+        }
+    }
+    storePlane(b, static_cast<std::uint32_t*>(t.depth.values), t.depth.rowStride, rows, b.live, words);
+    if (!d24) storePlane(b, t.stencil.values, t.stencil.rowStride, rows, b.live, stencil8);
+    b.live = pass;
+    return pass != 0;
+}
+
 /// Every live lane passed its tests: it counts as written.
 bool StageCountWritten(Block& b, int) noexcept {
     b.written += static_cast<std::uint64_t>(std::popcount(b.live));
