@@ -1,5 +1,5 @@
-// 2D texture sampling for the SIMD chains (Block.h): the filtered texel of
-// every lane of a block. Per-target compilation and bit-identity as in
+// Texture sampling for the SIMD chains (Block.h): the filtered texel of every
+// lane of a block, 2D or cube map. Per-target compilation and bit-identity as in
 // ChainShade.cpp; the arithmetic is Sampler.cpp's, step for step.
 //
 // λ is per 2×2 quad, so the filter, the mip level(s) and the blend weight
@@ -9,7 +9,9 @@
 // once, one gather per texel of the 2×2 footprint, the bilinear weights and
 // the level blend in vectors. Wrap modes are per-lane integer operations:
 // CLAMP_TO_EDGE always, REPEAT and MIRRORED_REPEAT for power-of-two sizes;
-// other sizes with a repeating wrap take sampleTexture per lane.
+// other sizes with a repeating wrap take sampleTexture per lane. A cube map's
+// lanes are grouped by face (after cubeFaceCoord per lane) and each face's
+// group is sampled the same way on that face's chain.
 #undef HWY_TARGET_INCLUDE
 #define HWY_TARGET_INCLUDE "fragment/simd/ChainSample.cpp"
 #include <hwy/foreach_target.h> // IWYU pragma: keep
@@ -141,19 +143,62 @@ void sampleLevel(const MipLevel& lv, bool linear, TexWrap ws, TexWrap wt, const 
     }
 }
 
-/// The texels of plan p for all lanes into out.
-void samplePlan(const Texture& tex, const Plan& p, TexWrap ws, TexWrap wt, const float* s, const float* t,
+/// The texels of plan p over mip chain `levels` for all lanes into out.
+void samplePlan(const MipLevel* levels, const Plan& p, TexWrap ws, TexWrap wt, const float* s, const float* t,
                 float (*out)[BLOCK_LANES]) noexcept {
-    sampleLevel(tex.level(p.level[0]), p.linear, ws, wt, s, t, out);
+    sampleLevel(levels[p.level[0]], p.linear, ws, wt, s, t, out);
     if (p.levels == 1) return;
     alignas(64) float second[4][BLOCK_LANES];
-    sampleLevel(tex.level(p.level[1]), p.linear, ws, wt, s, t, second);
+    sampleLevel(levels[p.level[1]], p.linear, ws, wt, s, t, second);
     const hn::ScalableTag<float> df;
     const auto f = hn::Set(df, p.f), g = hn::Set(df, 1.0f - p.f);
     for (int c = 0; c < 4; ++c)
         for (int i = 0; i < BLOCK_LANES; i += static_cast<int>(hn::Lanes(df)))
             hn::Store(hn::Add(hn::Mul(g, hn::Load(df, out[c] + i)), hn::Mul(f, hn::Load(df, second[c] + i))), df,
                       out[c] + i);
+}
+
+/// Copies the lanes in `lanes` of `from` into `to`.
+void copyLanes(unsigned lanes, const float (*from)[BLOCK_LANES], float (*to)[BLOCK_LANES]) noexcept {
+    for (unsigned m = lanes; m; m &= m - 1) {
+        const int l = std::countr_zero(m);
+        for (int k = 0; k < 4; ++k) to[k][l] = from[k][l];
+    }
+}
+
+/// sampleChain of Sampler.cpp over mip chain `levels` (`count` of them) at
+/// (s, t) for the lanes in `lanes`, with λ per quad: `out` gets those lanes
+/// (the others may be overwritten too). Quads are grouped by plan; the first
+/// plan fills every lane's row, each further one (quads whose λ picked other
+/// levels) replaces its own lanes.
+void sampleChainLanes(const MipLevel* levels, int count, const TextureUnitState& unit, TexWrap ws, TexWrap wt,
+                      const float* s, const float* t, const float lod[4], unsigned lanes,
+                      float (*out)[BLOCK_LANES]) noexcept {
+    Plan plans[4];
+    unsigned pending = 0; // quads with lanes still to sample
+    for (int q = 0; q < 4; ++q)
+        if (lanes & quadLanes(q)) {
+            plans[q] = planFor(unit, count, lod[q]);
+            pending |= 1u << q;
+        }
+    bool first = true;
+    while (pending) {
+        const int q0 = std::countr_zero(pending);
+        unsigned group = 0;
+        for (int q = q0; q < 4; ++q)
+            if ((pending >> q & 1u) && plans[q] == plans[q0]) {
+                group |= quadLanes(q);
+                pending &= ~(1u << q);
+            }
+        if (first) {
+            samplePlan(levels, plans[q0], ws, wt, s, t, out);
+            first = false;
+            continue;
+        }
+        alignas(64) float tmp[4][BLOCK_LANES];
+        samplePlan(levels, plans[q0], ws, wt, s, t, tmp);
+        copyLanes(group & lanes, tmp, out);
+    }
 }
 
 } // namespace
@@ -174,35 +219,41 @@ void SampleTexture2D(Block& b, int u) noexcept {
         return;
     }
     // (A level of a power-of-two texture is a power of two: levels halve, down to 1.)
-    Plan plans[4];
-    unsigned pending = 0; // quads with live lanes still to sample
-    for (int q = 0; q < 4; ++q)
-        if (b.live & quadLanes(q)) {
-            plans[q] = planFor(unit, tex.levelCount(), b.lod[u][q]);
-            pending |= 1u << q;
-        }
-    // The first plan fills every lane's row; each further one (quads whose λ
-    // picked other levels) replaces its own lanes.
+    sampleChainLanes(&tex.level(0), tex.levelCount(), unit, unit.wrapS, unit.wrapT, b.texS[u], b.texT[u], b.lod[u],
+                     b.live, b.texel);
+}
+
+/// Cube maps (sampleCube): each live lane's face and (s, t) by cubeFaceCoord,
+/// then the lanes of each face sampled together on that face's chain with
+/// CLAMP_TO_EDGE.
+void SampleTextureCube(Block& b, int u) noexcept {
+    const DrawState& ds = *b.ds;
+    const Texture& tex = *ds.textures[u];
+    const TextureUnitState& unit = ds.state.textureUnits[static_cast<std::size_t>(u)];
+    alignas(64) float s[BLOCK_LANES], t[BLOCK_LANES];
+    unsigned faces[6] = {};
+    for (int l = 0; l < BLOCK_LANES; ++l) {
+        s[l] = t[l] = 0.5f; // lanes that are not live: any texel will do
+        if (!((b.live >> l) & 1u)) continue;
+        const CubeFaceCoord c = cubeFaceCoord(b.texS[u][l], b.texT[u][l], b.texR[u][l]);
+        s[l] = c.s;
+        t[l] = c.t;
+        faces[c.face] |= 1u << l;
+    }
     bool first = true;
-    while (pending) {
-        const int q0 = std::countr_zero(pending);
-        unsigned lanes = 0;
-        for (int q = q0; q < 4; ++q)
-            if ((pending >> q & 1u) && plans[q] == plans[q0]) {
-                lanes |= quadLanes(q);
-                pending &= ~(1u << q);
-            }
+    for (int f = 0; f < 6; ++f) {
+        if (!faces[f]) continue;
+        const MipLevel* levels = &tex.faceLevel(f, 0);
         if (first) {
-            samplePlan(tex, plans[q0], unit.wrapS, unit.wrapT, b.texS[u], b.texT[u], b.texel);
+            sampleChainLanes(levels, tex.levelCount(), unit, TexWrap::ClampToEdge, TexWrap::ClampToEdge, s, t,
+                             b.lod[u], faces[f], b.texel);
             first = false;
             continue;
         }
         alignas(64) float tmp[4][BLOCK_LANES];
-        samplePlan(tex, plans[q0], unit.wrapS, unit.wrapT, b.texS[u], b.texT[u], tmp);
-        for (unsigned m = lanes; m; m &= m - 1) {
-            const int l = std::countr_zero(m);
-            for (int k = 0; k < 4; ++k) b.texel[k][l] = tmp[k][l];
-        }
+        sampleChainLanes(levels, tex.levelCount(), unit, TexWrap::ClampToEdge, TexWrap::ClampToEdge, s, t, b.lod[u],
+                         faces[f], tmp);
+        copyLanes(faces[f], tmp, b.texel);
     }
 }
 

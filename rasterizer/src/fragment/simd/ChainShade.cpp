@@ -200,16 +200,9 @@ bool StageTexCoordCube(Block& b, int u) noexcept {
 }
 
 // --- Sampling ------------------------------------------------------------------------------
-/// Cube maps, scalar lanes: sampleCube per live lane.
+/// Cube maps: SampleTextureCube (ChainSample.cpp).
 bool StageSampleCube(Block& b, int u) noexcept {
-    const DrawState& ds = *b.ds;
-    const TextureUnitState& unit = ds.state.textureUnits[static_cast<std::size_t>(u)];
-    for (unsigned m = b.live; m; m &= m - 1) {
-        const int l = std::countr_zero(m);
-        float texel[4];
-        sampleCube(*ds.textures[u], unit, b.texS[u][l], b.texT[u][l], b.texR[u][l], b.lod[u][laneQuad(l)], texel);
-        for (int k = 0; k < 4; ++k) b.texel[k][l] = texel[k];
-    }
+    SampleTextureCube(b, u);
     return true;
 }
 

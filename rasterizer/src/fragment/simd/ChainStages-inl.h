@@ -93,6 +93,8 @@ bool StageAlphaTest(Block& b, int) noexcept;
 // ChainSample.cpp
 /// The filtered texels of 2D unit u at (texS, texT) with λ per quad, into b.texel.
 void SampleTexture2D(Block& b, int unit) noexcept;
+/// The same for cube-map unit u at the directions (texS, texT, texR).
+void SampleTextureCube(Block& b, int unit) noexcept;
 // ChainWrite.cpp
 bool StageDepth(Block& b, int) noexcept;
 bool StageStencilDepth(Block& b, int) noexcept;
