@@ -148,6 +148,16 @@ bool StagePrimary(Block& b, int) noexcept {
 }
 
 // --- Texture coordinates and λ ---------------------------------------------------------
+/// Whether λ can change a texel of this unit: not when the minification and
+/// magnification filters are one and the same non-mipmap filter (sampleChain
+/// reads λ only to choose between them then). The quads' λ is set to 0 instead.
+inline bool lodMatters(Block& b, const TextureUnitState& unit, int u) noexcept {
+    const bool mipmap = unit.minFilter != TexFilter::Nearest && unit.minFilter != TexFilter::Linear;
+    if (mipmap || unit.minFilter != unit.magFilter) return true;
+    for (float& l : b.lod[u]) l = 0.0f;
+    return false;
+}
+
 /// 2D unit u: (s/q, t/q), the projective clip, λ per quad from its coarse differences.
 bool StageTexCoord2D(Block& b, int u) noexcept {
     const DrawState& ds = *b.ds;
@@ -164,6 +174,7 @@ bool StageTexCoord2D(Block& b, int u) noexcept {
         hn::Store(hn::Mul(hn::Load(df, b.var[off + 1] + i), iq), df, b.texT[u] + i);
     }
     b.behind[u] = behind;
+    if (!lodMatters(b, ds.state.textureUnits[static_cast<std::size_t>(u)], u)) return true;
     const Texture& tex = *ds.textures[u];
     const float* s = b.texS[u];
     const float* t = b.texT[u];
@@ -185,6 +196,7 @@ bool StageTexCoordCube(Block& b, int u) noexcept {
         hn::Store(hn::Load(df, b.var[off + 1] + i), df, b.texT[u] + i);
         hn::Store(hn::Load(df, b.var[off + 3] + i), df, b.texR[u] + i);
     }
+    if (!lodMatters(b, ds.state.textureUnits[static_cast<std::size_t>(u)], u)) return true;
     for (int q = 0; q < 4; ++q) {
         if (!(b.live & quadLanes(q))) continue;
         float dir[4][3];
