@@ -5,6 +5,11 @@
 
 #include <catch2/catch.hpp>
 
+#include "texture/Sampler.h"
+
+#include <algorithm>
+#include <cmath>
+#include <random>
 #include <stdexcept>
 
 using namespace tessera::rast;
@@ -214,4 +219,25 @@ TEST_CASE("Texture: minification picks mip levels by lambda", "[rasterizer][text
     const Target t0 = drawTextured(2, single, unit, 0, 0, 8, 8);
     const int v = int(t0.at(0, 0, 0));
     CHECK((v == 0 || v == 200));
+}
+
+TEST_CASE("Texture: λ's log2 is exact at powers of two and within 1e-6 of log2 elsewhere", "[rasterizer][texture]") {
+    using tessera::rast::lodLog2;
+    for (int e = -126; e <= 127; ++e) CHECK(lodLog2(std::ldexp(1.0f, e)) == static_cast<float>(e));
+    // Against the double-precision log2, over every binade λ meets (and the
+    // mantissas either side of the √2 fold): the error is the float result's rounding.
+    std::mt19937 rng(5);
+    double worst = 0;
+    for (int i = 0; i < 200000; ++i) {
+        const float m = std::uniform_real_distribution<float>(1.0f, 2.0f)(rng);
+        const float rho = std::ldexp(m, static_cast<int>(rng() % 80) - 40);
+        const double err = std::fabs(static_cast<double>(lodLog2(rho)) - std::log2(static_cast<double>(rho)));
+        worst = std::max(worst, err / std::max(1.0, std::fabs(std::log2(static_cast<double>(rho)))));
+    }
+    CHECK(worst < 1e-6);
+    CHECK(lodLog2(std::nextafter(1.41421356f, 2.0f)) > 0.5f);
+    CHECK(lodLog2(0.0f) == -HUGE_VALF);
+    CHECK(lodLog2(1e-40f) == -HUGE_VALF); // below FLT_MIN
+    CHECK(lodLog2(HUGE_VALF) == HUGE_VALF);
+    CHECK(std::isnan(lodLog2(std::nanf(""))));
 }

@@ -75,7 +75,7 @@ float computeLod(const Texture& tex, float dsdx, float dtdx, float dsdy, float d
     const float w = static_cast<float>(base.width), h = static_cast<float>(base.height);
     const float dudx = dsdx * w, dvdx = dtdx * h, dudy = dsdy * w, dvdy = dtdy * h;
     const float rho = std::max(std::sqrt(dudx * dudx + dvdx * dvdx), std::sqrt(dudy * dudy + dvdy * dvdy));
-    const float lambda = std::log2(rho); // ρ = 0 → −∞: magnification
+    const float lambda = lodLog2(rho); // ρ = 0 → −∞: magnification
     if (std::isnan(lambda)) return 0.0f;
     return std::clamp(lambda, -1000.0f, 1000.0f);
 }

@@ -11,11 +11,37 @@
 #include <rasterizer/PipelineState.h>
 #include <rasterizer/Texture.h>
 
+#include <bit>
+#include <cfloat>
+#include <cmath>
+#include <cstdint>
+
 namespace tessera::rast {
 
+/// log2(ρ) as λ uses it. Not libm's log2f, whose last bit differs between its
+/// implementations (glibc picks one by CPU, with FMA or without): the exponent
+/// of ρ plus log2 of its mantissa m ∈ [√½, √2), by the series 2·atanh(s)/ln 2
+/// with s = (m − 1)/(m + 1) to s¹¹, in double — |error| < 10⁻⁹ (the first
+/// term left out is below 10⁻¹⁰), exact at powers of two, the same result on
+/// every machine. ρ below FLT_MIN gives −∞, ∞ gives ∞, NaN stays NaN.
+inline float lodLog2(float rho) noexcept {
+    if (!(rho >= FLT_MIN)) return rho == rho ? -HUGE_VALF : rho;
+    if (rho > FLT_MAX) return HUGE_VALF;
+    const auto bits = std::bit_cast<std::uint32_t>(rho);
+    int e = static_cast<int>(bits >> 23) - 127;
+    double m = static_cast<double>(std::bit_cast<float>((bits & 0x7FFFFFu) | 0x3F800000u));
+    if (m > 1.4142135623730951) {
+        m *= 0.5;
+        e += 1;
+    }
+    const double s = (m - 1.0) / (m + 1.0), s2 = s * s;
+    const double series = ((((s2 * (1.0 / 11.0) + 1.0 / 9.0) * s2 + 1.0 / 7.0) * s2 + 1.0 / 5.0) * s2 + 1.0 / 3.0) * s2 + 1.0;
+    return static_cast<float>(static_cast<double>(e) + s * series * 2.8853900817779268); // 2/ln 2
+}
+
 /// λ = log2(ρ), ρ = max(‖(∂u/∂x, ∂v/∂x)‖, ‖(∂u/∂y, ∂v/∂y)‖) in level-0 texels
-/// (§3.7.7, eq. 3.18 with the scale factor approximation). Derivatives are of
-/// (s, t); the texture size scales them. Non-finite input gives λ = 0.
+/// (§3.7.7, eq. 3.18 with the scale factor approximation), log2 by lodLog2.
+/// Derivatives are of (s, t); the texture size scales them. Non-finite input gives λ = 0.
 float computeLod(const Texture& tex, float dsdx, float dtdx, float dsdy, float dtdy) noexcept;
 
 /// Samples `tex` at (s, t) with level-of-detail λ, returning RGBA in [0, 1].

@@ -21,6 +21,8 @@
 
 #include <hwy/highway.h>
 
+#include <cfloat>
+
 HWY_BEFORE_NAMESPACE();
 namespace tessera::rast::HWY_NAMESPACE {
 
@@ -158,6 +160,58 @@ inline bool lodMatters(Block& b, const TextureUnitState& unit, int u) noexcept {
     return false;
 }
 
+/// computeLod (Sampler.cpp) of the block's four quads at once, from the
+/// coarse differences of (s, t): ρ in float, λ = lodLog2(ρ) in double, the
+/// same operations in the same order, then NaN → 0 and the clamp to ±1000.
+void QuadLods(const Texture& tex, const float* s, const float* t, float lod[4]) noexcept {
+    const hn::CappedTag<double, 4> dd;
+    const hn::Rebind<float, decltype(dd)> df;
+    const hn::Rebind<std::int32_t, decltype(dd)> di;
+    const hn::Rebind<std::uint32_t, decltype(dd)> du;
+    alignas(32) float dsdx[4], dtdx[4], dsdy[4], dtdy[4];
+    for (int q = 0; q < 4; ++q) {
+        const int l0 = quadLane(q, 0), l1 = quadLane(q, 1), l2 = quadLane(q, 2);
+        dsdx[q] = s[l1] - s[l0];
+        dtdx[q] = t[l1] - t[l0];
+        dsdy[q] = s[l2] - s[l0];
+        dtdy[q] = t[l2] - t[l0];
+    }
+    const MipLevel& base = tex.level(0);
+    const auto w = hn::Set(df, static_cast<float>(base.width)), h = hn::Set(df, static_cast<float>(base.height));
+    for (int q = 0; q < 4; q += static_cast<int>(hn::Lanes(dd))) {
+        const auto dudx = hn::Mul(hn::Load(df, dsdx + q), w), dvdx = hn::Mul(hn::Load(df, dtdx + q), h);
+        const auto dudy = hn::Mul(hn::Load(df, dsdy + q), w), dvdy = hn::Mul(hn::Load(df, dtdy + q), h);
+        const auto a = hn::Sqrt(hn::Add(hn::Mul(dudx, dudx), hn::Mul(dvdx, dvdx)));
+        const auto c = hn::Sqrt(hn::Add(hn::Mul(dudy, dudy), hn::Mul(dvdy, dvdy)));
+        const auto rho = hn::IfThenElse(hn::Lt(a, c), c, a); // std::max(a, c)
+        // lodLog2: exponent and mantissa m ∈ [1, 2), folded into [√½, √2).
+        const auto bits = hn::BitCast(du, rho);
+        auto e = hn::Sub(hn::BitCast(di, hn::ShiftRight<23>(bits)), hn::Set(di, 127));
+        const auto mf = hn::BitCast(df, hn::Or(hn::And(bits, hn::Set(du, 0x7FFFFFu)), hn::Set(du, 0x3F800000u)));
+        // (double) m > √2 exactly when m is above the float below √2, and halving a float m is exact.
+        const auto fold = hn::Gt(mf, hn::Set(df, 1.41421353816986083984375f));
+        const auto m = hn::PromoteTo(dd, hn::IfThenElse(fold, hn::Mul(mf, hn::Set(df, 0.5f)), mf));
+        e = hn::IfThenElse(hn::RebindMask(di, fold), hn::Add(e, hn::Set(di, 1)), e);
+        const auto one = hn::Set(dd, 1.0);
+        const auto x = hn::Div(hn::Sub(m, one), hn::Add(m, one)), x2 = hn::Mul(x, x);
+        auto series = hn::Add(hn::Mul(x2, hn::Set(dd, 1.0 / 11.0)), hn::Set(dd, 1.0 / 9.0));
+        series = hn::Add(hn::Mul(series, x2), hn::Set(dd, 1.0 / 7.0));
+        series = hn::Add(hn::Mul(series, x2), hn::Set(dd, 1.0 / 5.0));
+        series = hn::Add(hn::Mul(series, x2), hn::Set(dd, 1.0 / 3.0));
+        series = hn::Add(hn::Mul(series, x2), one);
+        const auto log2 = hn::Add(hn::PromoteTo(dd, e), hn::Mul(hn::Mul(x, series), hn::Set(dd, 2.8853900817779268)));
+        auto lambda = hn::DemoteTo(df, log2);
+        // The special values, and computeLod's NaN → 0 and clamp to [−1000, 1000]:
+        // ρ < FLT_MIN (0 included) gives −∞, then −1000; ρ > FLT_MAX ∞, then 1000.
+        const auto lo = hn::Set(df, -1000.0f), hi = hn::Set(df, 1000.0f);
+        lambda = hn::IfThenElse(hn::Lt(lambda, lo), lo, hn::IfThenElse(hn::Lt(hi, lambda), hi, lambda));
+        lambda = hn::IfThenElse(hn::Gt(rho, hn::Set(df, FLT_MAX)), hi, lambda);
+        lambda = hn::IfThenElse(hn::Not(hn::Ge(rho, hn::Set(df, FLT_MIN))), lo, lambda);
+        lambda = hn::IfThenElseZero(hn::Eq(rho, rho), lambda);
+        hn::StoreU(lambda, df, lod + q);
+    }
+}
+
 /// 2D unit u: (s/q, t/q), the projective clip, λ per quad from its coarse differences.
 bool StageTexCoord2D(Block& b, int u) noexcept {
     const DrawState& ds = *b.ds;
@@ -175,14 +229,7 @@ bool StageTexCoord2D(Block& b, int u) noexcept {
     }
     b.behind[u] = behind;
     if (!lodMatters(b, ds.state.textureUnits[static_cast<std::size_t>(u)], u)) return true;
-    const Texture& tex = *ds.textures[u];
-    const float* s = b.texS[u];
-    const float* t = b.texT[u];
-    for (int q = 0; q < 4; ++q) {
-        if (!(b.live & quadLanes(q))) continue;
-        const int l0 = quadLane(q, 0), l1 = quadLane(q, 1), l2 = quadLane(q, 2);
-        b.lod[u][q] = computeLod(tex, s[l1] - s[l0], t[l1] - t[l0], s[l2] - s[l0], t[l2] - t[l0]);
-    }
+    QuadLods(*ds.textures[u], b.texS[u], b.texT[u], b.lod[u]);
     return true;
 }
 
