@@ -44,6 +44,7 @@ inline bool wholeRows(const Block& b) noexcept {
     return b.x0 + 3 < b.target->width && b.y0 + 3 < b.target->height;
 }
 
+
 #if HWY_TARGET != HWY_SCALAR
 /// Lanes [i, i + N) of a block's 32-bit pixels, read straight from the plane
 /// as rows of four (`row0` the block's first row, `stride` bytes apart): one
@@ -68,6 +69,19 @@ HWY_INLINE hn::Vec<D> LoadRows(D d, const std::uint8_t* row0, std::size_t stride
 /// The block's values of a plane, by rows when it can (wholeRows), else the live lanes'.
 template <class Word>
 void loadPlane(const Block& b, const Word* plane, std::size_t stride, bool rows, Word (&out)[BLOCK_LANES]) noexcept {
+#if HWY_TARGET != HWY_SCALAR
+    if constexpr (sizeof(Word) == 4) {
+        // 32-bit planes through vectors: whole-vector stores, which every later
+        // read of `out` (a lane or a vector) can forward from.
+        if (rows) {
+            const hn::ScalableTag<std::uint32_t> du;
+            const auto* row0 = reinterpret_cast<const std::uint8_t*>(plane + planeIndex(b, stride, 0));
+            for (int i = 0; i < BLOCK_LANES; i += static_cast<int>(hn::Lanes(du)))
+                hn::StoreU(LoadRows(du, row0, stride * 4, i), du, reinterpret_cast<std::uint32_t*>(out) + i);
+            return;
+        }
+    }
+#endif
     if (rows) {
         for (int j = 0; j < 4; ++j) std::memcpy(out + 4 * j, plane + planeIndex(b, stride, 4 * j), 4 * sizeof(Word));
         return;
