@@ -20,6 +20,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <array>
+#include <cmath>
 #include <cstring>
 #include <random>
 #include <set>
@@ -373,4 +375,55 @@ TEST_CASE("fragment programs: canonical keys fold what cannot change a pixel", "
         CHECK(stagesOf(st, ColorFormat::RGB565) == "interpolate");
         CHECK(stagesOf(st, ColorFormat::RGBA4444) == "interpolate fog:linear blend dither colorwrite:rgba4444");
     }
+}
+
+TEST_CASE("fragment programs: the chains pick cube-map faces as the generic program does on ties, zeros and NaN",
+          "[program]") {
+    // A triangle over the whole target with one direction at every vertex, so
+    // every pixel looks up exactly that direction (interpolating a constant).
+    const float nan = std::nanf(""), inf = HUGE_VALF;
+    const std::vector<std::array<float, 3>> directions = {
+        {1, 1, 1},   {-1, 1, 1},   {1, -1, 1},   {1, 1, -1},  {-1, -1, -1}, {0.5f, 0.5f, 0.2f}, {0.2f, -0.5f, 0.5f},
+        {0, 0, 0},   {-0.0f, 0, 0}, {0, -0.0f, 1}, {0, 0, -0.0f}, {nan, 1, 0},  {1, nan, 0},  {0, 0, nan},
+        {inf, 1, 0}, {1, -inf, 0}, {inf, inf, 0}, {0, 0, -inf}, {1e-30f, 0, 0}, {3, -3, 3},  {-2, 2, -1}};
+    std::array<std::vector<std::uint8_t>, 6> faces;
+    for (int f = 0; f < 6; ++f) {
+        faces[static_cast<std::size_t>(f)].resize(4 * 4 * 4);
+        for (std::size_t i = 0; i < faces[static_cast<std::size_t>(f)].size(); ++i)
+            faces[static_cast<std::size_t>(f)][i] = static_cast<std::uint8_t>(37 * f + 11 * i);
+    }
+    const auto cube = Texture::createCube(4, TextureFormat::RGBA, faces, true);
+    for (const std::string& target : chainTargets()) {
+        setChainTarget(target);
+        RasterizerOptions simdOpt, genericOpt;
+        simdOpt.threads = genericOpt.threads = 0;
+        genericOpt.fastFragmentPrograms = false;
+        Rasterizer simd(simdOpt), generic(genericOpt);
+        for (const auto& d : directions)
+            for (const TexFilter filter : {TexFilter::Nearest, TexFilter::LinearMipmapLinear}) {
+                const std::vector<float> pos = {-1, -1, 0, 1, 3, -1, 0, 1, -1, 3, 0, 1};
+                const std::vector<float> tex = {d[0], d[1], d[2], d[0], d[1], d[2], d[0], d[1], d[2]};
+                DrawCommand cmd;
+                cmd.state.cull = CullMode::None;
+                cmd.state.depthTest = false;
+                cmd.state.textureUnits[0].enabled = true;
+                cmd.state.textureUnits[0].target = TexTarget::CubeMap;
+                cmd.state.textureUnits[0].envMode = TexEnvMode::Replace;
+                cmd.state.textureUnits[0].minFilter = filter;
+                cmd.uniforms.textures[0] = cube;
+                cmd.vertices.vertexCount = 3;
+                cmd.vertices.position = {pos.data(), 4, 0};
+                cmd.vertices.texCoords[0] = {tex.data(), 3, 0};
+                cmd.indexCount = 3;
+                std::mt19937 rng(3);
+                Planes a = randomPlanes(rng, ColorFormat::RGBA8, DepthFormat::D24S8);
+                Planes b = a;
+                render(simd, a, cmd);
+                render(generic, b, cmd);
+                INFO(target << ": direction (" << d[0] << ", " << d[1] << ", " << d[2] << ")");
+                REQUIRE(simd.programStats().at(0).instance == "simd:" + target);
+                REQUIRE(a.color == b.color);
+            }
+    }
+    setChainTarget("");
 }

@@ -56,6 +56,9 @@ struct alignas(64) Block {
     alignas(64) float texT[MAX_TEXTURE_UNITS][BLOCK_LANES];
     alignas(64) float texR[MAX_TEXTURE_UNITS][BLOCK_LANES];
     alignas(64) float texel[4][BLOCK_LANES];        ///< the current unit's filtered texel
+    alignas(64) std::int32_t cubeFace[BLOCK_LANES]; ///< the current cube-map unit's face per lane (cubeFaceCoord)
+    alignas(64) float cubeS[BLOCK_LANES];           ///< and (s, t) on it
+    alignas(64) float cubeT[BLOCK_LANES];
     float lod[MAX_TEXTURE_UNITS][4];                ///< λ per unit and quad
     unsigned behind[MAX_TEXTURE_UNITS] = {};        ///< projective clip: lanes with q ≤ 0
 };

@@ -223,22 +223,19 @@ void SampleTexture2D(Block& b, int u) noexcept {
                      b.live, b.texel);
 }
 
-/// Cube maps (sampleCube): each live lane's face and (s, t) by cubeFaceCoord,
-/// then the lanes of each face sampled together on that face's chain with
-/// CLAMP_TO_EDGE.
+/// Cube maps (sampleCube): with each lane's face and (s, t) from
+/// StageTexCoordCube, the lanes of each face sampled together on that face's
+/// chain with CLAMP_TO_EDGE.
 void SampleTextureCube(Block& b, int u) noexcept {
     const DrawState& ds = *b.ds;
     const Texture& tex = *ds.textures[u];
     const TextureUnitState& unit = ds.state.textureUnits[static_cast<std::size_t>(u)];
-    alignas(64) float s[BLOCK_LANES], t[BLOCK_LANES];
+    const float* s = b.cubeS;
+    const float* t = b.cubeT;
     unsigned faces[6] = {};
-    for (int l = 0; l < BLOCK_LANES; ++l) {
-        s[l] = t[l] = 0.5f; // lanes that are not live: any texel will do
-        if (!((b.live >> l) & 1u)) continue;
-        const CubeFaceCoord c = cubeFaceCoord(b.texS[u][l], b.texT[u][l], b.texR[u][l]);
-        s[l] = c.s;
-        t[l] = c.t;
-        faces[c.face] |= 1u << l;
+    for (unsigned m = b.live; m; m &= m - 1) {
+        const int l = std::countr_zero(m);
+        faces[b.cubeFace[l]] |= 1u << l;
     }
     bool first = true;
     for (int f = 0; f < 6; ++f) {

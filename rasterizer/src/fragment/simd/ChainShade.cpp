@@ -233,28 +233,80 @@ bool StageTexCoord2D(Block& b, int u) noexcept {
     return true;
 }
 
-/// Cube-map unit u: the direction (s, t, r) as interpolated, λ per quad (computeCubeLod).
+/// projectOnFace of Sampler.cpp on vectors: (s, t) of direction r on each
+/// lane's `face` (0 … 5); |ma| = 0 or not finite, or a non-finite result, gives ½.
+template <class DF, class VI, class V>
+HWY_INLINE void ProjectOnFace(DF df, VI face, V rx, V ry, V rz, V& s, V& t) {
+    const hn::RebindToSigned<DF> di;
+    auto is = [&](int f) { return hn::RebindMask(df, hn::Eq(face, hn::Set(di, f))); };
+    const auto x = hn::Or(is(0), is(1)), y = hn::Or(is(2), is(3));
+    // +X (−rz, −ry, rx), −X (rz, −ry, rx), +Y (rx, rz, ry), −Y (rx, −rz, ry), +Z (rx, −ry, rz), −Z (−rx, −ry, rz)
+    const auto sc = hn::IfThenElse(is(0), hn::Neg(rz),
+                    hn::IfThenElse(is(1), rz, hn::IfThenElse(is(5), hn::Neg(rx), rx)));
+    const auto tc = hn::IfThenElse(is(2), rz, hn::IfThenElse(is(3), hn::Neg(rz), hn::Neg(ry)));
+    const auto ma = hn::IfThenElse(x, rx, hn::IfThenElse(y, ry, rz));
+    const auto m = hn::Abs(ma);
+    const auto half = hn::Set(df, 0.5f), one = hn::Set(df, 1.0f), big = hn::Set(df, FLT_MAX);
+    const auto valid = hn::And(hn::Gt(m, hn::Zero(df)), hn::Le(m, big)); // m > 0 and finite
+    const auto sv = hn::Mul(half, hn::Add(hn::Div(sc, m), one));
+    const auto tv = hn::Mul(half, hn::Add(hn::Div(tc, m), one));
+    s = hn::IfThenElse(hn::And(valid, hn::Le(hn::Abs(sv), big)), sv, half); // |NaN| ≤ max is false too
+    t = hn::IfThenElse(hn::And(valid, hn::Le(hn::Abs(tv), big)), tv, half);
+}
+
+/// cubeFaceCoord of Sampler.cpp for the sixteen lanes of unit u: the face of
+/// the largest magnitude (ties prefer x, then y; any NaN: +X), and (s, t) on it.
+void CubeFaces(Block& b, int u) noexcept {
+    const hn::ScalableTag<float> df;
+    const hn::RebindToSigned<decltype(df)> di;
+    for (int i = 0; i < BLOCK_LANES; i += static_cast<int>(hn::Lanes(df))) {
+        const auto rx = hn::Load(df, b.texS[u] + i), ry = hn::Load(df, b.texT[u] + i), rz = hn::Load(df, b.texR[u] + i);
+        const auto ax = hn::Abs(rx), ay = hn::Abs(ry), az = hn::Abs(rz);
+        const auto zero = hn::Zero(df);
+        const auto nan = hn::Not(hn::And(hn::And(hn::Ge(ax, zero), hn::Ge(ay, zero)), hn::Ge(az, zero)));
+        const auto xMajor = hn::Or(hn::And(hn::Ge(ax, ay), hn::Ge(ax, az)), nan);
+        const auto yMajor = hn::AndNot(xMajor, hn::Ge(ay, az));
+        const auto neg = [&](auto v) { return hn::RebindMask(di, hn::Lt(v, zero)); };
+        const auto one = hn::Set(di, 1);
+        const auto xFace = hn::IfThenElseZero(hn::AndNot(hn::RebindMask(di, nan), neg(rx)), one);
+        const auto yFace = hn::Add(hn::Set(di, 2), hn::IfThenElseZero(neg(ry), one));
+        const auto zFace = hn::Add(hn::Set(di, 4), hn::IfThenElseZero(neg(rz), one));
+        const auto face = hn::IfThenElse(hn::RebindMask(di, xMajor), xFace,
+                                         hn::IfThenElse(hn::RebindMask(di, yMajor), yFace, zFace));
+        hn::Vec<decltype(df)> s, t;
+        ProjectOnFace(df, face, rx, ry, rz, s, t);
+        hn::Store(face, di, b.cubeFace + i);
+        hn::Store(s, df, b.cubeS + i);
+        hn::Store(t, df, b.cubeT + i);
+    }
+}
+
+/// Cube-map unit u: the direction (s, t, r) as interpolated, each lane's face
+/// and (s, t) on it (CubeFaces), and λ per quad as computeCubeLod takes it:
+/// the quad's directions projected on its first pixel's face, then QuadLods.
 bool StageTexCoordCube(Block& b, int u) noexcept {
     const DrawState& ds = *b.ds;
     const int off = ds.texOffset[u];
     const hn::ScalableTag<float> df;
+    const hn::RebindToSigned<decltype(df)> di;
     for (int i = 0; i < BLOCK_LANES; i += static_cast<int>(hn::Lanes(df))) {
         hn::Store(hn::Load(df, b.var[off] + i), df, b.texS[u] + i);
         hn::Store(hn::Load(df, b.var[off + 1] + i), df, b.texT[u] + i);
         hn::Store(hn::Load(df, b.var[off + 3] + i), df, b.texR[u] + i);
     }
+    CubeFaces(b, u);
     if (!lodMatters(b, ds.state.textureUnits[static_cast<std::size_t>(u)], u)) return true;
-    for (int q = 0; q < 4; ++q) {
-        if (!(b.live & quadLanes(q))) continue;
-        float dir[4][3];
-        for (int p = 0; p < 4; ++p) {
-            const int l = quadLane(q, p);
-            dir[p][0] = b.texS[u][l];
-            dir[p][1] = b.texT[u][l];
-            dir[p][2] = b.texR[u][l];
-        }
-        b.lod[u][q] = computeCubeLod(*ds.textures[u], dir);
+    alignas(64) std::int32_t quadFace[BLOCK_LANES];
+    for (int l = 0; l < BLOCK_LANES; ++l) quadFace[l] = b.cubeFace[quadLane(laneQuad(l), 0)];
+    alignas(64) float s[BLOCK_LANES], t[BLOCK_LANES];
+    for (int i = 0; i < BLOCK_LANES; i += static_cast<int>(hn::Lanes(df))) {
+        hn::Vec<decltype(df)> sv, tv;
+        ProjectOnFace(df, hn::Load(di, quadFace + i), hn::Load(df, b.texS[u] + i), hn::Load(df, b.texT[u] + i),
+                      hn::Load(df, b.texR[u] + i), sv, tv);
+        hn::Store(sv, df, s + i);
+        hn::Store(tv, df, t + i);
     }
+    QuadLods(*ds.textures[u], s, t, b.lod[u]);
     return true;
 }
 
