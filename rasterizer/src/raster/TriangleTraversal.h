@@ -100,13 +100,24 @@ unsigned coverPartial4(const EdgeFunction (&edge)[3], unsigned edgeMask, int x0,
 
 } // namespace traversal
 
+/// The per-pixel tests of a partial 4×4 block (coverPartial4 in the arithmetic
+/// the proof above allows); a SIMD caller may pass its own, which must give
+/// the same bits.
+struct ScalarCover {
+    unsigned operator()(const EdgeFunction (&edge)[3], unsigned edgeMask, int x0, int y0, bool int32Edges) const noexcept {
+        return int32Edges ? traversal::coverPartial4<std::int32_t>(edge, edgeMask, x0, y0)
+                          : traversal::coverPartial4<std::int64_t>(edge, edgeMask, x0, y0);
+    }
+};
+
 /// Visits the pixels of `r` (inside one tile, tile origin a multiple of 16)
 /// covered by the triangle, one 4×4 block at a time: `shade(x0, y0, mask)` gets
 /// each block with any coverage, x0 and y0 multiples of 4, bit 4·j + i of mask
 /// for pixel (x0 + i, y0 + j) (covered and inside r). Blocks come in no
-/// particular order; each at most once.
-template <class Shade>
-void traverseTriangleBlocks(const EdgeFunction (&edge)[3], bool int32Edges, const PixelRect& r, Shade&& shade) {
+/// particular order; each at most once. `cover` tests the pixels of partial blocks.
+template <class Shade, class Cover = ScalarCover>
+void traverseTriangleBlocks(const EdgeFunction (&edge)[3], bool int32Edges, const PixelRect& r, Shade&& shade,
+                            const Cover& cover = Cover{}) {
     using namespace traversal;
     if (r.empty()) return;
     const int bx0 = r.x0 & ~15, by0 = r.y0 & ~15;
@@ -136,9 +147,7 @@ void traverseTriangleBlocks(const EdgeFunction (&edge)[3], bool int32Edges, cons
                     }
                     if (out) continue;
                     unsigned mask = rectMask4(r, sx, sy);
-                    if (partial)
-                        mask &= int32Edges ? coverPartial4<std::int32_t>(edge, partial, sx, sy)
-                                           : coverPartial4<std::int64_t>(edge, partial, sx, sy);
+                    if (partial) mask &= cover(edge, partial, sx, sy, int32Edges);
                     if (mask) shade(sx, sy, mask);
                 }
             }

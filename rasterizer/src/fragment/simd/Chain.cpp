@@ -18,6 +18,27 @@ namespace hn = hwy::HWY_NAMESPACE;
 
 namespace {
 
+/// coverPartial4 on vectors where the int32 proof of TriangleTraversal.h
+/// holds: each undecided edge's sixteen values anchor + a·i + b·j, one vector
+/// compare each; the int64 case stays scalar.
+struct VectorCover {
+    const std::int32_t (*step)[BLOCK_LANES]; ///< a·i + b·j per edge and lane, int32 (the proof's bound)
+    unsigned operator()(const EdgeFunction (&edge)[3], unsigned edgeMask, int x0, int y0, bool int32Edges) const noexcept {
+        if (!int32Edges) return traversal::coverPartial4<std::int64_t>(edge, edgeMask, x0, y0);
+        const hn::ScalableTag<std::int32_t> di;
+        unsigned covered = 0xFFFFu;
+        for (int k = 0; k < 3; ++k) {
+            if (!(edgeMask & (1u << k))) continue;
+            const auto anchor = hn::Set(di, static_cast<std::int32_t>(edge[k].at(x0, y0) + edge[k].bias));
+            unsigned bits = 0;
+            for (int i = 0; i < BLOCK_LANES; i += static_cast<int>(hn::Lanes(di)))
+                bits |= MaskBits(di, hn::Not(hn::Lt(hn::Add(anchor, hn::Load(di, step[k] + i)), hn::Zero(di))), i);
+            covered &= bits;
+        }
+        return covered;
+    }
+};
+
 /// Scans `tri` over r in 4×4 blocks and runs each through the program's chain.
 void RasterizeChain(const SetupTriangle& tri, const DrawState& ds, const PixelRect& r, const Surfaces& target,
                     FragmentCounters& counters) {
@@ -28,11 +49,40 @@ void RasterizeChain(const SetupTriangle& tri, const DrawState& ds, const PixelRe
     b.target = &target;
     // E at each lane relative to the block's corner: a·i + b·j (int64, exact).
     alignas(64) std::int64_t step[3][BLOCK_LANES];
+    alignas(64) std::int32_t step32[3][BLOCK_LANES];
+    const bool int32Edges = edgesFitInt32(tri.edge);
+#if HWY_TARGET == HWY_SCALAR // one-lane vectors have no halves
     for (int k = 0; k < 3; ++k)
-        for (int l = 0; l < BLOCK_LANES; ++l) step[k][l] = tri.edge[k].a * (l & 3) + tri.edge[k].b * (l >> 2);
+        for (int l = 0; l < BLOCK_LANES; ++l) {
+            step[k][l] = tri.edge[k].a * (l & 3) + tri.edge[k].b * (l >> 2);
+            step32[k][l] = static_cast<std::int32_t>(step[k][l]); // used only with int32Edges
+        }
+#else
+    if (int32Edges) {
+        // |a·i + b·j| ≤ 3·(|a| + |b|) < 2^31 (edgesFitInt32): int32 vectors, widened for the edge rows.
+        const hn::ScalableTag<std::int32_t> d32;
+        const hn::Rebind<std::int64_t, hn::Half<decltype(d32)>> d64;
+        alignas(64) static constexpr std::int32_t I[BLOCK_LANES] = {0, 1, 2, 3, 0, 1, 2, 3, 0, 1, 2, 3, 0, 1, 2, 3};
+        alignas(64) static constexpr std::int32_t J[BLOCK_LANES] = {0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2, 2, 3, 3, 3, 3};
+        for (int k = 0; k < 3; ++k) {
+            const auto a = hn::Set(d32, static_cast<std::int32_t>(tri.edge[k].a));
+            const auto e = hn::Set(d32, static_cast<std::int32_t>(tri.edge[k].b));
+            for (int i = 0; i < BLOCK_LANES; i += static_cast<int>(hn::Lanes(d32))) {
+                const auto v = hn::Add(hn::Mul(a, hn::Load(d32, I + i)), hn::Mul(e, hn::Load(d32, J + i)));
+                hn::Store(v, d32, step32[k] + i);
+                hn::Store(hn::PromoteTo(d64, hn::LowerHalf(v)), d64, step[k] + i);
+                hn::Store(hn::PromoteTo(d64, hn::UpperHalf(hn::Half<decltype(d32)>(), v)), d64,
+                          step[k] + i + hn::Lanes(d32) / 2);
+            }
+        }
+    } else {
+        for (int k = 0; k < 3; ++k)
+            for (int l = 0; l < BLOCK_LANES; ++l) step[k][l] = tri.edge[k].a * (l & 3) + tri.edge[k].b * (l >> 2);
+    }
+#endif
     std::uint64_t shaded = 0;
     const hn::ScalableTag<std::int64_t> di;
-    traverseTriangleBlocks(tri.edge, edgesFitInt32(tri.edge), r, [&](int x0, int y0, unsigned mask) {
+    traverseTriangleBlocks(tri.edge, int32Edges, r, [&](int x0, int y0, unsigned mask) {
         b.x0 = x0;
         b.y0 = y0;
         b.live = mask;
@@ -44,7 +94,7 @@ void RasterizeChain(const SetupTriangle& tri, const DrawState& ds, const PixelRe
         }
         for (int s = 0; s < chain.count; ++s)
             if (!chain.stages[s].fn(b, chain.stages[s].arg)) break;
-    });
+    }, VectorCover{step32});
     counters.shaded += shaded;
     counters.written += b.written;
 }

@@ -19,7 +19,7 @@ namespace tessera::rast {
 bool buildChain(FragmentProgram& program);
 
 /// The instruction sets the chains are compiled for and this CPU runs, best
-/// first, as Highway names them ("AVX3", "AVX2", "SSE4", "EMU128"); and a way to
+/// first, as Highway names them ("AVX3", "AVX2", "SSE4", "SCALAR"); and a way to
 /// make buildChain() use one of them (tests: every target bit-identical).
 std::vector<std::string> chainTargets();
 /// Restricts buildChain() to the target named (as chainTargets() names it);
