@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cstring>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <stdexcept>
@@ -250,6 +251,7 @@ struct MesaReference::Impl {
 
     ~Impl() {
         if (!context) return;
+        endTimedFrames();
         for (auto& [key, fb] : framebuffers) {
             gl.DeleteFramebuffers(1, &fb.fbo);
             glDeleteTextures(1, &fb.color);
@@ -435,7 +437,10 @@ struct MesaReference::Impl {
         return id;
     }
 
-    void draw(const rast::DrawCommand& cmd, const TargetImage& t, TextureCache& textures) {
+    /// checkIndices false skips the index range check, for timed frames whose
+    /// operations were checked once by beginFrames().
+    void draw(const rast::DrawCommand& cmd, const TargetImage& t, TextureCache& textures,
+              bool checkIndices = true) {
         const rast::PipelineState& st = cmd.state;
         const rast::Uniforms& u = cmd.uniforms;
         const rast::VertexInput& in = cmd.vertices;
@@ -525,7 +530,7 @@ struct MesaReference::Impl {
         if (cmd.indices) {
             // We drop primitives naming an index ≥ vertexCount; GL would read
             // past the arrays, so such input cannot be compared.
-            for (int i = 0; i < cmd.indexCount; ++i)
+            for (int i = 0; checkIndices && i < cmd.indexCount; ++i)
                 if (cmd.indices[i] >= static_cast<std::uint32_t>(in.vertexCount))
                     throw std::invalid_argument("MesaReference: index out of range (Tessera drops the primitive, GL "
                                                 "reads out of bounds)");
@@ -748,6 +753,47 @@ struct MesaReference::Impl {
         glDisable(GL_DITHER); // refused in draw(): the dither patterns are the implementation's (§4.1.8)
         glColorMask(st.colorWriteMask[0], st.colorWriteMask[1], st.colorWriteMask[2], st.colorWriteMask[3]);
     }
+
+    void makeCurrent() {
+        if (!OSMesaMakeCurrent(context, dummyBuffer.data(), GL_UNSIGNED_BYTE, 1, 1))
+            throw std::runtime_error("MesaReference: OSMesaMakeCurrent failed");
+    }
+
+    /// The operations into `fb`, the viewport starting as the whole target.
+    void run(const TargetImage& target, const Framebuffer& fb, std::span<const Operation> operations,
+             TextureCache& textures, bool checkIndices) {
+        gl.BindFramebuffer(GL_FRAMEBUFFER, fb.fbo);
+        glDrawBuffer(GL_COLOR_ATTACHMENT0);
+        rast::Viewport full;
+        full.width = target.width;
+        full.height = target.height;
+        viewport(full, target.height);
+        for (const Operation& op : operations) {
+            if (const auto* v = std::get_if<rast::Viewport>(&op))
+                viewport(*v, target.height);
+            else if (const auto* c = std::get_if<rast::ClearParams>(&op))
+                clear(*c, target);
+            else
+                draw(std::get<rast::DrawCommand>(op), target, textures, checkIndices);
+        }
+    }
+
+    /// The series between beginFrames() and endFrames(): its textures stay
+    /// uploaded from one frame to the next.
+    struct TimedFrames {
+        const TargetImage* target = nullptr;
+        const Framebuffer* framebuffer = nullptr; // framebuffers never erases, so this stays valid
+        std::span<const Operation> operations;
+        TextureCache textures;
+    };
+    std::optional<TimedFrames> timed;
+
+    void endTimedFrames() {
+        if (!timed) return;
+        for (auto& [tex, id] : timed->textures)
+            glDeleteTextures(1, &id);
+        timed.reset();
+    }
 };
 
 MesaReference::MesaReference() : impl_(std::make_unique<Impl>()) {
@@ -837,29 +883,62 @@ FormatCheck MesaReference::checkDepthFormat(rast::DepthFormat format) {
 
 void MesaReference::render(TargetImage& target, std::span<const Operation> operations) {
     Impl& m = *impl_;
-    if (!OSMesaMakeCurrent(m.context, m.dummyBuffer.data(), GL_UNSIGNED_BYTE, 1, 1))
-        throw std::runtime_error("MesaReference: OSMesaMakeCurrent failed");
+    m.makeCurrent();
     const auto& fb = m.framebufferFor(target);
     m.upload(target, fb);
-    m.gl.BindFramebuffer(GL_FRAMEBUFFER, fb.fbo);
-    glDrawBuffer(GL_COLOR_ATTACHMENT0);
-    rast::Viewport full;
-    full.width = target.width;
-    full.height = target.height;
-    m.viewport(full, target.height);
-
     Impl::TextureCache textures;
-    for (const Operation& op : operations) {
-        if (const auto* v = std::get_if<rast::Viewport>(&op))
-            m.viewport(*v, target.height);
-        else if (const auto* c = std::get_if<rast::ClearParams>(&op))
-            m.clear(*c, target);
-        else
-            m.draw(std::get<rast::DrawCommand>(op), target, textures);
-    }
+    m.run(target, fb, operations, textures, true);
     m.readBack(target);
     for (auto& [tex, id] : textures) glDeleteTextures(1, &id);
     checkGl("render");
+}
+
+std::string MesaReference::version() const {
+    impl_->makeCurrent();
+    const auto* v = reinterpret_cast<const char*>(glGetString(GL_VERSION));
+    return v ? v : "?";
+}
+
+void MesaReference::beginFrames(const TargetImage& target, std::span<const Operation> operations) {
+    Impl& m = *impl_;
+    m.makeCurrent();
+    m.endTimedFrames();
+    Impl::TimedFrames t;
+    t.target = &target;
+    t.framebuffer = &m.framebufferFor(target);
+    t.operations = operations;
+    // One untimed frame: it checks every operation as render() does (indices
+    // included), uploads every texture into the series' cache and lets llvmpipe
+    // compile its code for these states. Then the target's own contents.
+    try {
+        m.run(target, *t.framebuffer, operations, t.textures, true);
+        glFinish();
+        m.upload(target, *t.framebuffer);
+        checkGl("beginFrames");
+    } catch (...) {
+        for (auto& [tex, id] : t.textures) glDeleteTextures(1, &id);
+        throw;
+    }
+    m.timed = std::move(t);
+}
+
+void MesaReference::drawFrame() {
+    Impl& m = *impl_;
+    if (!m.timed) throw std::logic_error("MesaReference::drawFrame(): no beginFrames()");
+    m.makeCurrent();
+    m.run(*m.timed->target, *m.timed->framebuffer, m.timed->operations, m.timed->textures, false);
+    glFinish();
+    checkGl("drawFrame");
+}
+
+void MesaReference::endFrames(TargetImage& target) {
+    Impl& m = *impl_;
+    if (!m.timed) throw std::logic_error("MesaReference::endFrames(): no beginFrames()");
+    m.makeCurrent();
+    m.gl.BindFramebuffer(GL_FRAMEBUFFER, m.timed->framebuffer->fbo);
+    m.readBack(target);
+    m.endTimedFrames();
+    checkGl("endFrames");
 }
 
 } // namespace tessera::test::mesa

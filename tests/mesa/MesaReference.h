@@ -76,6 +76,39 @@ public:
     /// std::invalid_argument) with the reason.
     void render(TargetImage& target, std::span<const Operation> operations);
 
+    /// GL_VERSION, e.g. "4.5 (Compatibility Profile) Mesa 22.3.6".
+    std::string version() const;
+
+    // --- Timed frames (benchmarks) ------------------------------------------------
+    // render() uploads the target, creates the textures and reads the result back
+    // on every call, which a renderer's time must not include. Here that work is
+    // done once around any number of frames:
+    //
+    //     mesa.beginFrames(target, operations);  // checks, uploads target and textures
+    //     mesa.drawFrame();                      // the operations, then glFinish()
+    //     ...                                    // (time each drawFrame())
+    //     mesa.endFrames(target);                // reads the last frame back
+    //
+    // Each frame runs the same operations with the same per-draw GL state setting
+    // as render(), so a frame draws exactly what render() would (given that the
+    // operations start with clears covering what they draw).
+
+    /// Starts timed frames of `operations` into `target`. It draws the operations
+    /// once, untimed — which checks every draw as render() does (indices in range
+    /// included), uploads every bound texture and lets llvmpipe compile its code for
+    /// these states — then uploads the target, so that drawFrame() only draws.
+    /// `target` and `operations` must stay alive and unchanged until endFrames().
+    /// Throws as render() does; a previous unfinished series is ended first
+    /// (without a read-back).
+    void beginFrames(const TargetImage& target, std::span<const Operation> operations);
+    /// One frame: the viewport reset to the whole target, the operations in order,
+    /// then glFinish(), so it returns when the frame is rendered.
+    /// Expects beginFrames() (throws std::logic_error otherwise).
+    void drawFrame();
+    /// Reads the last frame back into `target` (the one given to beginFrames()) and
+    /// frees the textures. Expects beginFrames() (throws std::logic_error otherwise).
+    void endFrames(TargetImage& target);
+
 private:
     struct Impl;
     std::unique_ptr<Impl> impl_;
