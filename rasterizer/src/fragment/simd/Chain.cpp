@@ -82,21 +82,39 @@ void RasterizeChain(const SetupTriangle& tri, const DrawState& ds, const PixelRe
 #endif
     std::uint64_t shaded = 0;
     const hn::ScalableTag<std::int64_t> di;
+    // Whether any stage reads the edge rows (interpolation; WriteScalar passes them on).
+    const bool edges = ds.varyingCount > 0 || ds.key.stencil || ds.key.depthTest() || ds.key.depthWrite ||
+                       ds.key.samples > 1;
     traverseTriangleBlocks(tri.edge, int32Edges, r, [&](int x0, int y0, unsigned mask) {
         b.x0 = x0;
         b.y0 = y0;
         b.live = mask;
         shaded += static_cast<std::uint64_t>(std::popcount(mask));
-        for (int k = 0; k < 3; ++k) {
-            const auto base = hn::Set(di, tri.edge[k].at(x0, y0));
-            for (int i = 0; i < BLOCK_LANES; i += static_cast<int>(hn::Lanes(di)))
-                hn::Store(hn::Add(base, hn::Load(di, step[k] + i)), di, b.edge[k] + i);
+        if (edges) { // (not with nothing interpolated: a flat colour, no depth)
+            for (int k = 0; k < 3; ++k) {
+                const auto base = hn::Set(di, tri.edge[k].at(x0, y0));
+                for (int i = 0; i < BLOCK_LANES; i += static_cast<int>(hn::Lanes(di)))
+                    hn::Store(hn::Add(base, hn::Load(di, step[k] + i)), di, b.edge[k] + i);
+            }
         }
         for (int s = 0; s < chain.count; ++s)
             if (!chain.stages[s].fn(b, chain.stages[s].arg)) break;
     }, VectorCover{step32});
     counters.shaded += shaded;
     counters.written += b.written;
+}
+
+StageFn colorOutStage(ColorFormat f) noexcept {
+    switch (f) {
+    case ColorFormat::RGB8: return &StageColorOut<ColorFormat::RGB8>;
+    case ColorFormat::RGB565: return &StageColorOut<ColorFormat::RGB565>;
+    case ColorFormat::RGBA4444: return &StageColorOut<ColorFormat::RGBA4444>;
+    case ColorFormat::RGBA5551: return &StageColorOut<ColorFormat::RGBA5551>;
+    case ColorFormat::L8: return &StageColorOut<ColorFormat::L8>;
+    case ColorFormat::A8: return &StageColorOut<ColorFormat::A8>;
+    case ColorFormat::RGBA8:
+    default: return &StageColorOut<ColorFormat::RGBA8>;
+    }
 }
 
 } // namespace
@@ -144,7 +162,7 @@ bool BuildChain(FragmentProgram& program) {
         if (k.stencil) c.add(&StageStencilDepth);
         else if (depthStage && !earlyDepth) c.add(&StageDepth);
         c.add(&StageCountWritten);
-        if (k.hasColor()) c.add(&StageColorOut);
+        if (k.hasColor()) c.add(colorOutStage(static_cast<ColorFormat>(k.colorFormat)));
     }
     static const std::string name = std::string("simd:") + hwy::TargetName(HWY_TARGET);
     program.chain = c;

@@ -99,6 +99,8 @@ void SampleTextureCube(Block& b, int unit) noexcept;
 bool StageDepth(Block& b, int) noexcept;
 bool StageStencilDepth(Block& b, int) noexcept;
 bool StageCountWritten(Block& b, int) noexcept;
+/// The colour write for format F (its layout a constant); instantiated for every ColorFormat.
+template <ColorFormat F>
 bool StageColorOut(Block& b, int) noexcept;
 bool StageWriteScalar(Block& b, int) noexcept;
 

@@ -392,10 +392,11 @@ bool StageCountWritten(Block& b, int) noexcept {
 /// Blending on the destination as the format reads it, conversion with the
 /// dither threshold or ½, the logic op, the write mask, the store — one sample
 /// per pixel, any colour format (ColorPixel.h's layouts).
+template <ColorFormat F>
 bool StageColorOut(Block& b, int) noexcept {
     const DrawState& ds = *b.ds;
     const FragmentKey& key = ds.key;
-    const ColorLayout layout = colorLayout(static_cast<ColorFormat>(key.colorFormat));
+    constexpr ColorLayout layout = colorLayout(F); // shifts and widths are constants
     const ColorSurface& cs = b.target->color;
     const auto bytes = static_cast<std::size_t>(layout.bytes);
     auto pixel = [&](int l) {
@@ -475,6 +476,14 @@ bool StageColorOut(Block& b, int) noexcept {
     }
     return true;
 }
+
+template bool StageColorOut<ColorFormat::RGBA8>(Block&, int) noexcept;
+template bool StageColorOut<ColorFormat::RGB8>(Block&, int) noexcept;
+template bool StageColorOut<ColorFormat::RGB565>(Block&, int) noexcept;
+template bool StageColorOut<ColorFormat::RGBA4444>(Block&, int) noexcept;
+template bool StageColorOut<ColorFormat::RGBA5551>(Block&, int) noexcept;
+template bool StageColorOut<ColorFormat::L8>(Block&, int) noexcept;
+template bool StageColorOut<ColorFormat::A8>(Block&, int) noexcept;
 
 /// The stencil test, multisampled targets: writeFragment per live lane, the
 /// very code of the generic program.
