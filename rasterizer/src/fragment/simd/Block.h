@@ -60,6 +60,10 @@ struct alignas(64) Block {
     alignas(64) float cubeS[BLOCK_LANES];           ///< and (s, t) on it
     alignas(64) float cubeT[BLOCK_LANES];
     float lod[MAX_TEXTURE_UNITS][4];                ///< λ per unit and quad
+    // --- Per triangle (PrepareInterpolation, once per triangle and tile) --------
+    std::uint32_t constant = 0;                     ///< constantVaryings: rows written once, not interpolated
+    bool allConstant = true;                        ///< every varying constant: no weights needed
+    float dv1[MAX_BLOCK_VARYINGS], dv2[MAX_BLOCK_VARYINGS]; ///< v1 − v0 and v2 − v0 per varying
     unsigned behind[MAX_TEXTURE_UNITS] = {};        ///< projective clip: lanes with q ≤ 0
 };
 

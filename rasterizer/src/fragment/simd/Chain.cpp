@@ -80,6 +80,7 @@ void RasterizeChain(const SetupTriangle& tri, const DrawState& ds, const PixelRe
             for (int l = 0; l < BLOCK_LANES; ++l) step[k][l] = tri.edge[k].a * (l & 3) + tri.edge[k].b * (l >> 2);
     }
 #endif
+    PrepareInterpolation(b);
     std::uint64_t shaded = 0;
     const hn::ScalableTag<std::int64_t> di;
     // Whether any stage reads the edge rows (interpolation; WriteScalar passes them on).

@@ -50,20 +50,35 @@ bool StageInterpolateDepth(Block& b, int) noexcept {
     return true;
 }
 
-bool StageInterpolate(Block& b, int) noexcept {
+void PrepareInterpolation(Block& b) noexcept {
     const SetupTriangle& tri = *b.tri;
     const DrawState& ds = *b.ds;
-    const FragmentKey& key = ds.key;
     const int nv = ds.varyingCount;
-    if (nv == 0) return true;
+    b.constant = 0;
+    b.allConstant = true;
+    if (nv == 0 || !ds.key.color) return;
     const hn::ScalableTag<float> df;
     const float* v0 = tri.varyings;
-    const std::uint32_t constant = constantVaryings(tri, ds);
-    for (int k = 0; k < nv; ++k)
-        if ((constant >> k) & 1u)
+    const float* v1 = v0 + nv;
+    const float* v2 = v1 + nv;
+    b.constant = constantVaryings(tri, ds);
+    for (int k = 0; k < nv; ++k) {
+        b.dv1[k] = v1[k] - v0[k];
+        b.dv2[k] = v2[k] - v0[k];
+        if ((b.constant >> k) & 1u)
             for (int i = 0; i < BLOCK_LANES; i += static_cast<int>(hn::Lanes(df)))
                 hn::Store(hn::Set(df, v0[k]), df, b.var[k] + i);
-    if (constant == (nv >= 32 ? ~0u : (1u << nv) - 1u)) return true; // nothing varies: no weights needed
+    }
+    b.allConstant = b.constant == (nv >= 32 ? ~0u : (1u << nv) - 1u);
+}
+
+bool StageInterpolate(Block& b, int) noexcept {
+    if (b.allConstant) return true; // nothing varies (PrepareInterpolation wrote the rows): no weights needed
+    const SetupTriangle& tri = *b.tri;
+    const DrawState& ds = *b.ds;
+    const int nv = ds.varyingCount;
+    const std::uint32_t constant = b.constant;
+    const float* v0 = tri.varyings;
 
     const hn::ScalableTag<double> dd;
     const hn::Rebind<std::int64_t, decltype(dd)> di;
@@ -75,17 +90,11 @@ bool StageInterpolate(Block& b, int) noexcept {
         hn::Store(hn::DemoteTo(dh, hn::Mul(hn::ConvertTo(dd, hn::Load(di, b.edge[2] + i)), inv)), dh, b.bary[2] + i);
     }
 
-    const float* v1 = v0 + nv;
-    const float* v2 = v1 + nv;
-    float d1[MAX_BLOCK_VARYINGS], d2[MAX_BLOCK_VARYINGS];
-    for (int k = 0; k < nv; ++k) {
-        d1[k] = v1[k] - v0[k];
-        d2[k] = v2[k] - v0[k];
-    }
+    const hn::ScalableTag<float> df;
     const auto one = hn::Set(df, 1.0f);
     for (int i = 0; i < BLOCK_LANES; i += static_cast<int>(hn::Lanes(df))) {
         auto b0 = hn::Load(df, b.bary[0] + i), b1 = hn::Load(df, b.bary[1] + i), b2 = hn::Load(df, b.bary[2] + i);
-        if (key.perspective) {
+        if (ds.key.perspective) {
             b0 = hn::Mul(b0, hn::Set(df, tri.invW[0]));
             b1 = hn::Mul(b1, hn::Set(df, tri.invW[1]));
             b2 = hn::Mul(b2, hn::Set(df, tri.invW[2]));
@@ -95,8 +104,8 @@ bool StageInterpolate(Block& b, int) noexcept {
         }
         for (int k = 0; k < nv; ++k)
             if (!((constant >> k) & 1u))
-                hn::Store(hn::Add(hn::Add(hn::Set(df, v0[k]), hn::Mul(b1, hn::Set(df, d1[k]))),
-                                  hn::Mul(b2, hn::Set(df, d2[k]))),
+                hn::Store(hn::Add(hn::Add(hn::Set(df, v0[k]), hn::Mul(b1, hn::Set(df, b.dv1[k]))),
+                                  hn::Mul(b2, hn::Set(df, b.dv2[k]))),
                           df, b.var[k] + i);
     }
     return true;

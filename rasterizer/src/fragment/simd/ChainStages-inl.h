@@ -76,6 +76,8 @@ HWY_INLINE auto Compare(CompareFunc f, V incoming, V reference) -> decltype(hn::
 }
 
 // ChainShade.cpp
+/// Once per triangle and tile, before its blocks: constant varyings' rows and the differences.
+void PrepareInterpolation(Block& b) noexcept;
 bool StageInterpolateDepth(Block& b, int) noexcept;
 bool StageInterpolate(Block& b, int) noexcept;
 bool StageColorSmooth(Block& b, int) noexcept;
