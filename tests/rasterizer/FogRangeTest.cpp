@@ -19,6 +19,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <random>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -591,4 +593,24 @@ TEST_CASE("Fog range: per-vertex radial fog uses the vertex distances", "[raster
             return true;
         });
     }
+}
+
+TEST_CASE("FogRange: fogExp is e^x within one float rounding, 1 at 0, 0 far below, the same everywhere",
+          "[rasterizer][fog]") {
+    CHECK(fogExp(0.0f) == 1.0f);
+    CHECK(fogExp(-0.0f) == 1.0f);
+    // Against double precision: |fogExp(x) − e^x| ≤ ½ ulp of the float result,
+    // plus the series' 10⁻¹³, over the normal range of the result.
+    std::mt19937 rng(9);
+    for (int i = 0; i < 200000; ++i) {
+        const float x = -std::uniform_real_distribution<float>(0.0f, 87.0f)(rng);
+        const double exact = std::exp(static_cast<double>(x));
+        const float got = fogExp(x);
+        const double halfUlp = 0.5 * (std::nextafter(static_cast<float>(exact), HUGE_VALF) - static_cast<float>(exact));
+        REQUIRE(std::fabs(static_cast<double>(got) - exact) <= halfUlp * 1.0001 + exact * 1e-13);
+    }
+    CHECK(fogExp(-200.0f) == 0.0f);
+    CHECK(fogExp(-HUGE_VALF) == 0.0f);
+    CHECK(fogExp(100.0f) == HUGE_VALF);
+    CHECK(std::isnan(fogExp(std::nanf(""))));
 }

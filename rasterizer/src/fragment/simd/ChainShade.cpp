@@ -415,9 +415,67 @@ bool StageCombine(Block& b, int u) noexcept {
 }
 
 // --- Fog ----------------------------------------------------------------------------------------
-/// The factor f per live lane (fogFactor: LINEAR, EXP, EXP2 on |z_eye| or the
-/// radial distance, or the per-vertex factor), then C' = f·C + (1 − f)·C_fog
-/// in vectors, leaving lanes with f = 1 bit-identical (applyFog).
+/// fogExp of FogFunction.h on vectors of doubles holding floats' values.
+template <class D, class V>
+HWY_INLINE V FogExpV(D dd, V x) {
+    const hn::RebindToSigned<D> di;
+    const auto y = hn::Mul(x, hn::Set(dd, 1.4426950408889634));
+    const auto k = hn::Floor(hn::Add(y, hn::Set(dd, 0.5)));
+    const auto r = hn::Mul(hn::Sub(y, k), hn::Set(dd, 0.6931471805599453));
+    auto p = hn::Set(dd, 1.0 / 39916800.0);
+    for (const double c : {1.0 / 3628800.0, 1.0 / 362880.0, 1.0 / 40320.0, 1.0 / 5040.0, 1.0 / 720.0, 1.0 / 120.0,
+                           1.0 / 24.0, 1.0 / 6.0, 0.5, 1.0, 1.0})
+        p = hn::Add(hn::Mul(p, r), hn::Set(dd, c));
+    // ldexp(p, k) for k in [−150, 128]: times 2^k, an exact double.
+    const auto kc = hn::IfThenElse(hn::Lt(k, hn::Set(dd, -150.0)), hn::Set(dd, -150.0),
+                                   hn::IfThenElse(hn::Lt(hn::Set(dd, 128.0), k), hn::Set(dd, 128.0), k));
+    const auto two = hn::BitCast(dd, hn::ShiftLeft<52>(hn::Add(hn::ConvertTo(di, kc), hn::Set(di, 1023))));
+    auto e = hn::Mul(p, two);
+    e = hn::IfThenElseZero(hn::Not(hn::Lt(y, hn::Set(dd, -149.5))), e);
+    e = hn::IfThenElse(hn::Gt(y, hn::Set(dd, 128.0)), hn::Set(dd, HUGE_VAL), e);
+    return hn::IfThenElse(hn::Eq(x, x), e, x);
+}
+
+/// fogFactor of FogFunction.h for the sixteen lanes: the distance |z_eye| or
+/// the radial one (radialDistance, in double), then LINEAR, EXP or EXP2 and the clamp.
+void FogFactors(const Block& b, FogMode mode, bool radial, float* out) noexcept {
+    const DrawState& ds = *b.ds;
+    const hn::ScalableTag<double> dd;
+    const hn::Rebind<float, decltype(dd)> dh;
+    const float start = ds.fogStart, end = ds.fogEnd, density = ds.fogDensity;
+    const auto one = hn::Set(dh, 1.0f), zero = hn::Zero(dh);
+    for (int i = 0; i < BLOCK_LANES; i += static_cast<int>(hn::Lanes(dd))) {
+        hn::Vec<decltype(dh)> z;
+        if (radial) {
+            const auto x = hn::PromoteTo(dd, hn::Load(dh, b.var[ds.eyeOffset] + i));
+            const auto y = hn::PromoteTo(dd, hn::Load(dh, b.var[ds.eyeOffset + 1] + i));
+            const auto w = hn::PromoteTo(dd, hn::Load(dh, b.var[ds.eyeOffset + 2] + i));
+            z = hn::DemoteTo(dh, hn::Sqrt(hn::Add(hn::Add(hn::Mul(x, x), hn::Mul(y, y)), hn::Mul(w, w))));
+        } else {
+            z = hn::Abs(hn::Load(dh, b.var[ds.fogOffset] + i));
+        }
+        hn::Vec<decltype(dh)> f;
+        if (mode == FogMode::Linear) {
+            if (start == end) {
+                hn::Store(hn::IfThenElseZero(hn::Lt(z, hn::Set(dh, end)), one), dh, out + i);
+                continue;
+            }
+            f = hn::Div(hn::Sub(hn::Set(dh, end), z), hn::Set(dh, end - start));
+        } else {
+            const auto dz = hn::Mul(hn::Set(dh, density), z);
+            const auto arg = mode == FogMode::Exp ? hn::Neg(dz) : hn::Neg(hn::Mul(dz, dz));
+            f = hn::DemoteTo(dh, FogExpV(dd, hn::PromoteTo(dd, arg)));
+            f = hn::IfThenElse(hn::Eq(dz, dz), f, one); // a NaN product: no fog
+        }
+        // f > 0 ? (f < 1 ? f : 1) : (f == f ? 0 : 1)
+        f = hn::IfThenElse(hn::Gt(f, zero), hn::IfThenElse(hn::Lt(f, one), f, one),
+                           hn::IfThenElseZero(hn::Not(hn::Eq(f, f)), one));
+        hn::Store(f, dh, out + i);
+    }
+}
+
+/// The factor f (FogFactors, or the per-vertex factor), then
+/// C' = f·C + (1 − f)·C_fog, leaving lanes with f = 1 bit-identical (applyFog).
 bool StageFog(Block& b, int) noexcept {
     const DrawState& ds = *b.ds;
     const auto mode = static_cast<FogMode>(ds.key.fog);
@@ -428,13 +486,7 @@ bool StageFog(Block& b, int) noexcept {
         for (int i = 0; i < BLOCK_LANES; i += static_cast<int>(hn::Lanes(df)))
             hn::Store(Saturate(df, hn::Load(df, b.var[ds.fogOffset] + i)), df, f + i);
     } else {
-        for (int l = 0; l < BLOCK_LANES; ++l) {
-            const float z = source == FogSource::Radial
-                                ? radialDistance(b.var[ds.eyeOffset][l], b.var[ds.eyeOffset + 1][l],
-                                                 b.var[ds.eyeOffset + 2][l])
-                                : std::fabs(b.var[ds.fogOffset][l]);
-            f[l] = ((b.live >> l) & 1u) ? fogFactor(mode, z, ds.fogStart, ds.fogEnd, ds.fogDensity) : 1.0f;
-        }
+        FogFactors(b, mode, source == FogSource::Radial, f);
     }
     const auto one = hn::Set(df, 1.0f);
     for (int i = 0; i < BLOCK_LANES; i += static_cast<int>(hn::Lanes(df))) {
