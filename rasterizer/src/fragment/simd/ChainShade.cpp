@@ -398,18 +398,109 @@ bool StageTexEnv(Block& b, int u) noexcept {
     return true;
 }
 
-/// GL_COMBINE, scalar lanes: applyCombine per live lane.
+/// GL_COMBINE (applyCombine of TexEnv.h) on vectors: the texture source in
+/// its base format's components, each argument its source read by its
+/// operand, the function, × scale, clamped; DOT3_RGBA puts the dot product in
+/// alpha too; in the alpha combiner DOT3 acts as REPLACE and colour operands
+/// read as alpha ones.
 bool StageCombine(Block& b, int u) noexcept {
     const DrawState& ds = *b.ds;
     const TextureUnitState& unit = ds.state.textureUnits[static_cast<std::size_t>(u)];
+    const TexCombine& rgb = unit.combineRgb;
+    const TexCombine& alpha = unit.combineAlpha;
     const TextureFormat fmt = ds.textures[u]->format();
-    for (unsigned m = b.live; m; m &= m - 1) {
-        const int l = std::countr_zero(m);
-        const float texel[4] = {b.texel[0][l], b.texel[1][l], b.texel[2][l], b.texel[3][l]};
-        const float primary[4] = {b.primary[0][l], b.primary[1][l], b.primary[2][l], b.primary[3][l]};
-        float c[4] = {b.color[0][l], b.color[1][l], b.color[2][l], b.color[3][l]};
-        applyCombine(unit.combineRgb, unit.combineAlpha, fmt, texel, ds.envColor[u], primary, c);
-        for (int k = 0; k < 4; ++k) b.color[k][l] = c[k];
+    const hn::ScalableTag<float> df;
+    using VF = hn::Vec<decltype(df)>;
+    const auto one = hn::Set(df, 1.0f), half = hn::Set(df, 0.5f);
+    const float* env = ds.envColor[u];
+    for (int i = 0; i < BLOCK_LANES; i += static_cast<int>(hn::Lanes(df))) {
+        VF ts[4], prev[4], primary[4], constant[4];
+        for (int k = 0; k < 4; ++k) {
+            ts[k] = hn::Load(df, b.texel[k] + i);
+            prev[k] = hn::Load(df, b.color[k] + i);
+            primary[k] = hn::Load(df, b.primary[k] + i);
+            constant[k] = hn::Set(df, env[k]);
+        }
+        if (fmt == TextureFormat::Alpha) ts[0] = ts[1] = ts[2] = hn::Zero(df);
+        if (fmt == TextureFormat::Luminance || fmt == TextureFormat::RGB) ts[3] = one;
+        auto source = [&](CombineSource src) -> const VF* {
+            switch (src) {
+            case CombineSource::Texture: return ts;
+            case CombineSource::Constant: return constant;
+            case CombineSource::PrimaryColor: return primary;
+            case CombineSource::Previous:
+            default: return prev;
+            }
+        };
+        // RGB combiner: each argument a colour.
+        VF a[3][3];
+        for (auto& arg : a) arg[0] = arg[1] = arg[2] = hn::Zero(df);
+        const int nRgb = combineArgCount(rgb.func);
+        for (int j = 0; j < nRgb; ++j) {
+            const VF* src = source(rgb.source[static_cast<std::size_t>(j)]);
+            for (int k = 0; k < 3; ++k) {
+                switch (rgb.operand[static_cast<std::size_t>(j)]) {
+                case CombineOperand::SrcColor: a[j][k] = src[k]; break;
+                case CombineOperand::OneMinusSrcColor: a[j][k] = hn::Sub(one, src[k]); break;
+                case CombineOperand::SrcAlpha: a[j][k] = src[3]; break;
+                case CombineOperand::OneMinusSrcAlpha: a[j][k] = hn::Sub(one, src[3]); break;
+                }
+            }
+        }
+        VF out[4];
+        const auto sRgb = hn::Set(df, combineScale(rgb.scale));
+        VF dot = hn::Zero(df);
+        const bool dot3 = rgb.func == CombineFunc::Dot3Rgb || rgb.func == CombineFunc::Dot3Rgba;
+        if (dot3) {
+            const auto p0 = hn::Mul(hn::Sub(a[0][0], half), hn::Sub(a[1][0], half));
+            const auto p1 = hn::Mul(hn::Sub(a[0][1], half), hn::Sub(a[1][1], half));
+            const auto p2 = hn::Mul(hn::Sub(a[0][2], half), hn::Sub(a[1][2], half));
+            dot = hn::Mul(hn::Set(df, 4.0f), hn::Add(hn::Add(p0, p1), p2));
+            out[0] = out[1] = out[2] = Saturate(df, hn::Mul(dot, sRgb));
+        } else {
+            for (int k = 0; k < 3; ++k) {
+                VF v;
+                switch (rgb.func) {
+                case CombineFunc::Replace: v = a[0][k]; break;
+                case CombineFunc::Modulate: v = hn::Mul(a[0][k], a[1][k]); break;
+                case CombineFunc::Add: v = hn::Add(a[0][k], a[1][k]); break;
+                case CombineFunc::AddSigned: v = hn::Sub(hn::Add(a[0][k], a[1][k]), half); break;
+                case CombineFunc::Interpolate:
+                    v = hn::Add(hn::Mul(a[0][k], a[2][k]), hn::Mul(a[1][k], hn::Sub(one, a[2][k])));
+                    break;
+                case CombineFunc::Subtract:
+                default: v = hn::Sub(a[0][k], a[1][k]); break;
+                }
+                out[k] = Saturate(df, hn::Mul(v, sRgb));
+            }
+        }
+        const auto sAlpha = hn::Set(df, combineScale(alpha.scale));
+        if (rgb.func == CombineFunc::Dot3Rgba) {
+            out[3] = Saturate(df, hn::Mul(dot, sAlpha));
+        } else {
+            const CombineFunc f = alpha.func == CombineFunc::Dot3Rgb || alpha.func == CombineFunc::Dot3Rgba
+                                      ? CombineFunc::Replace
+                                      : alpha.func;
+            VF c[3] = {hn::Zero(df), hn::Zero(df), hn::Zero(df)};
+            const int nA = combineArgCount(f);
+            for (int j = 0; j < nA; ++j) {
+                const VF v = source(alpha.source[static_cast<std::size_t>(j)])[3];
+                const CombineOperand op = alpha.operand[static_cast<std::size_t>(j)];
+                c[j] = op == CombineOperand::OneMinusSrcAlpha || op == CombineOperand::OneMinusSrcColor ? hn::Sub(one, v) : v;
+            }
+            VF v;
+            switch (f) {
+            case CombineFunc::Replace: v = c[0]; break;
+            case CombineFunc::Modulate: v = hn::Mul(c[0], c[1]); break;
+            case CombineFunc::Add: v = hn::Add(c[0], c[1]); break;
+            case CombineFunc::AddSigned: v = hn::Sub(hn::Add(c[0], c[1]), half); break;
+            case CombineFunc::Interpolate: v = hn::Add(hn::Mul(c[0], c[2]), hn::Mul(c[1], hn::Sub(one, c[2]))); break;
+            case CombineFunc::Subtract:
+            default: v = hn::Sub(c[0], c[1]); break;
+            }
+            out[3] = Saturate(df, hn::Mul(v, sAlpha));
+        }
+        for (int k = 0; k < 4; ++k) hn::Store(out[k], df, b.color[k] + i);
     }
     return true;
 }
