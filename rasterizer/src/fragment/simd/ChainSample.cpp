@@ -98,64 +98,70 @@ HWY_INLINE V Sanitize(D d, V u) {
     return hn::IfThenElseZero(hn::Eq(u, u), c);
 }
 
-/// sampleLevel of Sampler.cpp for all sixteen lanes: out[c][lane].
-void sampleLevel(const MipLevel& lv, bool linear, TexWrap ws, TexWrap wt, const float* s, const float* t,
-                 float (*out)[BLOCK_LANES]) noexcept {
+using VF = hn::Vec<hn::ScalableTag<float>>;
+
+/// sampleLevel of Sampler.cpp for one vector of lanes at (s, t): out[c], in [0, 1].
+HWY_INLINE void TexelsAt(const MipLevel& lv, bool linear, TexWrap ws, TexWrap wt, VF s, VF t, VF (&out)[4]) {
     const hn::ScalableTag<float> df;
     const hn::RebindToSigned<decltype(df)> di;
     const hn::RebindToUnsigned<decltype(df)> du;
     const auto* base = reinterpret_cast<const std::uint32_t*>(lv.texels.data());
-    const auto w = hn::Set(df, static_cast<float>(lv.width)), h = hn::Set(df, static_cast<float>(lv.height));
-    const auto stride = hn::Set(di, lv.width);
     const auto inv255 = hn::Set(df, 1.0f / 255.0f);
-    const auto byteMask = hn::Set(du, 0xFFu);
+    const auto stride = hn::Set(di, lv.width);
+    // Channel c of RGBA8 words (byte c, little-endian) as floats 0 … 255.
     auto channel = [&](auto word, int c) {
-        return hn::ConvertTo(df, hn::BitCast(di, hn::And(hn::ShiftRightSame(word, 8 * c), byteMask)));
+        const auto bits = c == 3 ? hn::ShiftRight<24>(word)
+                                 : hn::And(c == 0 ? word : hn::ShiftRightSame(word, 8 * c), hn::Set(du, 0xFFu));
+        return hn::ConvertTo(df, hn::BitCast(di, bits));
     };
     auto fetch = [&](auto x, auto y) { return hn::GatherIndex(du, base, hn::Add(hn::Mul(y, stride), x)); };
-    for (int i = 0; i < BLOCK_LANES; i += static_cast<int>(hn::Lanes(df))) {
-        const auto u = Sanitize(df, hn::Mul(hn::Load(df, s + i), w));
-        const auto v = Sanitize(df, hn::Mul(hn::Load(df, t + i), h));
-        if (!linear) {
-            const auto x = Wrap(hn::ConvertTo(di, hn::Floor(u)), lv.width, ws);
-            const auto y = Wrap(hn::ConvertTo(di, hn::Floor(v)), lv.height, wt);
-            const auto word = fetch(x, y);
-            for (int c = 0; c < 4; ++c) hn::Store(hn::Mul(channel(word, c), inv255), df, out[c] + i);
-            continue;
-        }
-        const auto half = hn::Set(df, 0.5f), one = hn::Set(df, 1.0f);
-        const auto uf = hn::Sub(u, half), vf = hn::Sub(v, half);
-        const auto fu = hn::Floor(uf), fv = hn::Floor(vf);
-        const auto a = hn::Sub(uf, fu), bw = hn::Sub(vf, fv);
-        const auto i0 = hn::ConvertTo(di, fu), j0 = hn::ConvertTo(di, fv);
-        const auto ione = hn::Set(di, 1);
-        const auto x0 = Wrap(i0, lv.width, ws), x1 = Wrap(hn::Add(i0, ione), lv.width, ws);
-        const auto y0 = Wrap(j0, lv.height, wt), y1 = Wrap(hn::Add(j0, ione), lv.height, wt);
-        const auto t00 = fetch(x0, y0), t10 = fetch(x1, y0), t01 = fetch(x0, y1), t11 = fetch(x1, y1);
-        const auto ia = hn::Sub(one, a), ib = hn::Sub(one, bw);
-        const auto w00 = hn::Mul(ia, ib), w10 = hn::Mul(a, ib), w01 = hn::Mul(ia, bw), w11 = hn::Mul(a, bw);
-        for (int c = 0; c < 4; ++c) {
-            auto sum = hn::Add(hn::Mul(w00, channel(t00, c)), hn::Mul(w10, channel(t10, c)));
-            sum = hn::Add(sum, hn::Mul(w01, channel(t01, c)));
-            sum = hn::Add(sum, hn::Mul(w11, channel(t11, c)));
-            hn::Store(hn::Mul(sum, inv255), df, out[c] + i);
-        }
+    const auto u = Sanitize(df, hn::Mul(s, hn::Set(df, static_cast<float>(lv.width))));
+    const auto v = Sanitize(df, hn::Mul(t, hn::Set(df, static_cast<float>(lv.height))));
+    if (!linear) {
+        const auto x = Wrap(hn::ConvertTo(di, hn::Floor(u)), lv.width, ws);
+        const auto y = Wrap(hn::ConvertTo(di, hn::Floor(v)), lv.height, wt);
+        const auto word = fetch(x, y);
+        for (int c = 0; c < 4; ++c) out[c] = hn::Mul(channel(word, c), inv255);
+        return;
+    }
+    const auto half = hn::Set(df, 0.5f), one = hn::Set(df, 1.0f);
+    const auto uf = hn::Sub(u, half), vf = hn::Sub(v, half);
+    const auto fu = hn::Floor(uf), fv = hn::Floor(vf);
+    const auto a = hn::Sub(uf, fu), bw = hn::Sub(vf, fv);
+    const auto i0 = hn::ConvertTo(di, fu), j0 = hn::ConvertTo(di, fv);
+    const auto ione = hn::Set(di, 1);
+    const auto x0 = Wrap(i0, lv.width, ws), x1 = Wrap(hn::Add(i0, ione), lv.width, ws);
+    const auto y0 = Wrap(j0, lv.height, wt), y1 = Wrap(hn::Add(j0, ione), lv.height, wt);
+    const auto t00 = fetch(x0, y0), t10 = fetch(x1, y0), t01 = fetch(x0, y1), t11 = fetch(x1, y1);
+    const auto ia = hn::Sub(one, a), ib = hn::Sub(one, bw);
+    const auto w00 = hn::Mul(ia, ib), w10 = hn::Mul(a, ib), w01 = hn::Mul(ia, bw), w11 = hn::Mul(a, bw);
+    for (int c = 0; c < 4; ++c) {
+        auto sum = hn::Add(hn::Mul(w00, channel(t00, c)), hn::Mul(w10, channel(t10, c)));
+        sum = hn::Add(sum, hn::Mul(w01, channel(t01, c)));
+        sum = hn::Add(sum, hn::Mul(w11, channel(t11, c)));
+        out[c] = hn::Mul(sum, inv255);
     }
 }
 
-/// The texels of plan p over mip chain `levels` for all lanes into out.
+/// The texels of plan p over mip chain `levels` for all lanes into out; with
+/// two levels both are fetched in the same pass (their gathers overlap) and
+/// blended as (1 − f)·c1 + f·c2.
 void samplePlan(const MipLevel* levels, const Plan& p, TexWrap ws, TexWrap wt, const float* s, const float* t,
                 float (*out)[BLOCK_LANES]) noexcept {
-    sampleLevel(levels[p.level[0]], p.linear, ws, wt, s, t, out);
-    if (p.levels == 1) return;
-    alignas(64) float second[4][BLOCK_LANES];
-    sampleLevel(levels[p.level[1]], p.linear, ws, wt, s, t, second);
     const hn::ScalableTag<float> df;
     const auto f = hn::Set(df, p.f), g = hn::Set(df, 1.0f - p.f);
-    for (int c = 0; c < 4; ++c)
-        for (int i = 0; i < BLOCK_LANES; i += static_cast<int>(hn::Lanes(df)))
-            hn::Store(hn::Add(hn::Mul(g, hn::Load(df, out[c] + i)), hn::Mul(f, hn::Load(df, second[c] + i))), df,
-                      out[c] + i);
+    for (int i = 0; i < BLOCK_LANES; i += static_cast<int>(hn::Lanes(df))) {
+        const auto sv = hn::Load(df, s + i), tv = hn::Load(df, t + i);
+        VF first[4];
+        TexelsAt(levels[p.level[0]], p.linear, ws, wt, sv, tv, first);
+        if (p.levels == 1) {
+            for (int c = 0; c < 4; ++c) hn::Store(first[c], df, out[c] + i);
+            continue;
+        }
+        VF second[4];
+        TexelsAt(levels[p.level[1]], p.linear, ws, wt, sv, tv, second);
+        for (int c = 0; c < 4; ++c) hn::Store(hn::Add(hn::Mul(g, first[c]), hn::Mul(f, second[c])), df, out[c] + i);
+    }
 }
 
 /// Copies the lanes in `lanes` of `from` into `to`.
