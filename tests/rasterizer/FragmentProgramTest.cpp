@@ -32,7 +32,7 @@ using namespace tessera::rast;
 
 namespace {
 
-constexpr int W = 48, H = 40; // not tile multiples: partial tiles too
+constexpr int W = 46, H = 38; // not tile multiples, nor of 4: partial tiles and blocks too
 
 struct Planes {
     ColorFormat format;

@@ -66,6 +66,73 @@ HWY_INLINE hn::Vec<D> LoadRows(D d, const std::uint8_t* row0, std::size_t stride
 }
 #endif
 
+#if HWY_TARGET != HWY_SCALAR
+/// The inverse of LoadRows: lanes [i, i + N) back into their rows.
+template <class D>
+HWY_INLINE void StoreRows(D d, hn::Vec<D> v, std::uint8_t* row0, std::size_t stride, int i) {
+    using T = hn::TFromD<D>;
+    const hn::Full128<T> d4;
+    auto row = [&](int j, hn::Vec<decltype(d4)> r) {
+        hn::StoreU(r, d4, reinterpret_cast<T*>(row0 + static_cast<std::size_t>(j) * stride));
+    };
+    if constexpr (hn::MaxLanes(D()) == 16) {
+        const hn::Half<D> dh;
+        const auto lo = hn::LowerHalf(dh, v), hi = hn::UpperHalf(dh, v);
+        row(0, hn::LowerHalf(d4, lo));
+        row(1, hn::UpperHalf(d4, lo));
+        row(2, hn::LowerHalf(d4, hi));
+        row(3, hn::UpperHalf(d4, hi));
+    } else if constexpr (hn::MaxLanes(D()) == 8) {
+        row(i / 4, hn::LowerHalf(d4, v));
+        row(i / 4 + 1, hn::UpperHalf(d4, v));
+    } else {
+        row(i / 4, v);
+    }
+}
+
+/// depthTestWrite for 32-bit planes of a block inside the target, all in
+/// vectors: D24S8 (Float false: q = ⌊clamp(z)·(2^24 − 1) + ½⌋ against word >> 8,
+/// written as q << 8 | the stencil byte) or D32F (q = (float) clamp(z) against
+/// the stored float). Rows are read and written whole (wholeRows).
+template <bool Float>
+unsigned depthRows(Block& b, std::uint32_t* plane, std::size_t stride, CompareFunc func, bool test, bool write) noexcept {
+    const hn::ScalableTag<std::uint32_t> du;
+    const hn::Half<decltype(du)> dh;
+    const hn::Rebind<double, decltype(dh)> dd;
+    const hn::Rebind<std::int32_t, decltype(dd)> di;
+    const hn::Rebind<float, decltype(dd)> df;
+    auto* row0 = reinterpret_cast<std::uint8_t*>(plane + planeIndex(b, stride, 0));
+    const std::size_t bytes = stride * 4;
+    const int half = static_cast<int>(hn::Lanes(dd));
+    unsigned pass = 0;
+    for (int i = 0; i < BLOCK_LANES; i += static_cast<int>(hn::Lanes(du))) {
+        const auto w = LoadRows(du, row0, bytes, i);
+        hn::Vec<decltype(dh)> qs[2];
+        for (int h = 0; h < 2; ++h) {
+            const auto wh = h ? hn::UpperHalf(dh, w) : hn::LowerHalf(dh, w);
+            const auto z = ClampDepth(dd, hn::Load(dd, b.depth + i + h * half));
+            if constexpr (Float) {
+                const auto q = hn::DemoteTo(df, z);
+                if (test) pass |= MaskBits(df, Compare(func, q, hn::BitCast(df, wh)), i + h * half);
+                qs[h] = hn::BitCast(dh, q);
+            } else {
+                const auto q = hn::Floor(hn::Add(hn::Mul(z, hn::Set(dd, D24_MAX)), hn::Set(dd, 0.5)));
+                const auto stored = hn::PromoteTo(dd, hn::BitCast(di, hn::ShiftRight<8>(wh)));
+                if (test) pass |= MaskBits(dd, Compare(func, q, stored), i + h * half);
+                qs[h] = hn::ShiftLeft<8>(hn::BitCast(dh, hn::DemoteTo(di, q)));
+            }
+        }
+        if (!write) continue;
+        auto next = hn::Combine(du, qs[1], qs[0]);
+        if constexpr (!Float) next = hn::Or(next, hn::And(w, hn::Set(du, 0xFFu))); // the stencil byte kept
+        const unsigned writes = (test ? pass : 0xFFFFu) & b.live;
+        if ((writes >> i) & ((1u << hn::Lanes(du)) - 1u))
+            StoreRows(du, hn::IfThenElse(LaneMask(du, writes, i), next, w), row0, bytes, i);
+    }
+    return (test ? pass : 0xFFFFu) & b.live;
+}
+#endif
+
 /// The block's values of a plane, by rows when it can (wholeRows), else the live lanes'.
 template <class Word>
 void loadPlane(const Block& b, const Word* plane, std::size_t stride, bool rows, Word (&out)[BLOCK_LANES]) noexcept {
@@ -249,6 +316,15 @@ bool StageDepth(Block& b, int) noexcept {
     const bool test = ds.key.depthTest(), write = ds.key.depthWrite;
     const CompareFunc func = ds.state.depthFunc;
     unsigned pass;
+#if HWY_TARGET != HWY_SCALAR
+    if (wholeRows(b) && d.format != DepthFormat::D16) {
+        auto* plane = static_cast<std::uint32_t*>(d.values);
+        pass = d.format == DepthFormat::D24S8 ? depthRows<false>(b, plane, d.rowStride, func, test, write)
+                                              : depthRows<true>(b, plane, d.rowStride, func, test, write);
+        b.live = pass;
+        return pass != 0;
+    }
+#endif
     switch (d.format) {
     case DepthFormat::D16:
         pass = depthUnorm<std::uint16_t, 0>(b, static_cast<std::uint16_t*>(d.values), d.rowStride, D16_MAX, func, test,
