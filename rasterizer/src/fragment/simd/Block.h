@@ -79,6 +79,8 @@ struct StageCall {
 /// A FragmentKey's chain: the stages its state calls for, in pipeline order,
 /// all compiled for one instruction set (the best the CPU has, picked once).
 struct Chain {
+    /// The longest chain, every stage on: depth ×2, interpolation, colour, lighting, primary,
+    /// three per unit, fog, alpha test, stencil, count, colour write — 21.
     static constexpr int MAX_STAGES = 32;
     StageCall stages[MAX_STAGES];
     int count = 0;

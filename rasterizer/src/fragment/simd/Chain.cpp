@@ -135,8 +135,8 @@ bool BuildChain(FragmentProgram& program) {
     const bool earlyDepth = depthStage && !scalarWrite && !k.alphaTest() && !k.stencil;
     if (depthStage || k.stencil) c.add(&StageInterpolateDepth);
     if (earlyDepth) c.add(&StageDepth);
-    if (k.color) c.add(&StageInterpolate);
     if (k.color) {
+        c.add(&StageInterpolate);
         c.add(k.smooth ? &StageColorSmooth : &StageColorFlat);
         if (k.perPixelLighting) c.add(&StageLighting);
         bool combine = false;

@@ -9,10 +9,11 @@
 // order on the same values as shadeQuad does per pixel (the rasterizer is
 // built with -ffp-contract=off, so neither side fuses a multiply and an add).
 // Comparisons mirror the scalar code's NaN behaviour: a != b is !(a == b).
-// Where the scalar code calls a function of its own (fogFactor's exp, the
-// lighting equation, GL_COMBINE, cube maps) the stage calls that very function
-// on each live lane — "scalar lanes" — so those states run the chain too, with
-// the per-lane part not yet vectorized (docs/performance.md lists them).
+// Functions the scalar code calls are mirrored operation for operation
+// (computeLod with lodLog2, fogFactor with fogExp, cubeFaceCoord, applyCombine);
+// the one it calls that is not vectorized yet, the per-pixel lighting equation,
+// runs on each live lane — "scalar lanes" — so that state runs the chain too
+// (docs/performance.md lists what is vectorized).
 #undef HWY_TARGET_INCLUDE
 #define HWY_TARGET_INCLUDE "fragment/simd/ChainShade.cpp"
 #include <hwy/foreach_target.h> // IWYU pragma: keep

@@ -1,12 +1,13 @@
-// The SIMD chains' writing stages (Block.h): the depth test and write, and
-// blending, dithering, conversion, logic op and write mask for every colour
-// format — vectorized for one sample per pixel without stencil; the stencil
-// test and multisampled targets run writeFragment (FragmentProgram.h), the
-// generic program's own code, on each live lane (StageWriteScalar). Per-target
+// The SIMD chains' writing stages (Block.h): the depth test and write, the
+// stencil test and update, and blending, dithering, conversion, logic op and
+// write mask for every colour format — vectorized for one sample per pixel;
+// multisampled targets run writeFragment (FragmentProgram.h), the generic
+// program's own code, on each live lane (StageWriteScalar). Per-target
 // compilation and bit-identity as in ChainShade.cpp.
 //
-// Planes are read and written per lane (a 4×4 block spans four rows of the
-// target), the arithmetic between is in vectors.
+// A 4×4 block spans four rows of a plane: where it lies inside the target,
+// 32-bit planes are read and written by rows of four (wholeRows), else lane
+// by lane; the arithmetic between is in vectors.
 #undef HWY_TARGET_INCLUDE
 #define HWY_TARGET_INCLUDE "fragment/simd/ChainWrite.cpp"
 #include <hwy/foreach_target.h> // IWYU pragma: keep
