@@ -1,8 +1,9 @@
 // TileExecutor: the worker threads that render tiles during finish().
 // Threads are created once (Rasterizer constructor) and sleep on a condition
-// variable between frames — no spinning. run() publishes a job, workers take
-// task indices from an atomic counter until none are left, and run() returns
-// when every task is done. Each task (tile) runs on exactly one thread, so the
+// variable between frames — no spinning. run() publishes a job; each worker
+// takes its own tasks first (a contiguous range: neighbouring tiles on one
+// core, the same tiles every frame), then any left from the end, each task
+// claimed by an atomic flag; run() returns when every task is done. Each task (tile) runs on exactly one thread, so the
 // caller's per-tile work needs no locks. With zero threads run() executes the
 // tasks in order on the calling thread. Knows nothing about tiles or pixels.
 #pragma once
@@ -45,7 +46,7 @@ private:
     TaskFn mFn = nullptr;
     void* mContext = nullptr;
     int mTaskCount = 0;
-    std::atomic<int> mNextTask{0};
+    std::vector<std::atomic<std::uint8_t>> mClaimed; ///< per task of the current run: taken by a worker
 };
 
 } // namespace tessera::rast
