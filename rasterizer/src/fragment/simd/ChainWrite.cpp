@@ -70,7 +70,7 @@ HWY_INLINE hn::Vec<D> LoadRows(D d, const std::uint8_t* row0, std::size_t stride
 #if HWY_TARGET != HWY_SCALAR
 /// The inverse of LoadRows: lanes [i, i + N) back into their rows.
 template <class D>
-HWY_INLINE void StoreRows(D d, hn::Vec<D> v, std::uint8_t* row0, std::size_t stride, int i) {
+HWY_INLINE void StoreRows(D /*d*/, hn::Vec<D> v, std::uint8_t* row0, std::size_t stride, int i) {
     using T = hn::TFromD<D>;
     const hn::Full128<T> d4;
     auto row = [&](int j, hn::Vec<decltype(d4)> r) {
