@@ -61,7 +61,7 @@ struct Rasterizer::Impl {
 
     /// Triangles set up per group on the submitting thread between budget checks.
     static constexpr int SERIAL_GROUP = 1024;
-    /// Triangles set up per group on the workers between budget checks (some 8 MB of set-up triangles at most).
+    /// Triangles set up per group on the workers between budget checks (some 4 MB of set-up triangles).
     static constexpr int PARALLEL_GROUP = 16384;
 
     RasterizerOptions options;
