@@ -1,5 +1,5 @@
 // The glTF 2.0 importer: .gltf and .glb files → a tessera::World, following
-// ../shared/GLTF-MAPPING.md (docs/gltf.md) exactly. Parsing is tinygltf's; images
+// the project's glTF mapping (docs/gltf.md) exactly. Parsing is tinygltf's; images
 // are decoded by OpenImageIO; every buffer, image and accessor is checked against
 // the data before anything is allocated; external files are read only from the
 // asset's own folder unless ImportOptions says otherwise.

@@ -82,8 +82,11 @@ llvmpipe's: below 1 Tessera is faster.
 
 )";
 
-const char* DEFAULT_HAND_WRITTEN = "\n\n## Profile notes\n\n(written separately)\n\n## The fragment "
-                                   "pipeline\n\n(written separately)\n";
+// A new document's hand-written sections, to be filled in by whoever runs the
+// benchmark on a new machine or path (issue #18: the cause of each missed target).
+const char* DEFAULT_HAND_WRITTEN = "\n\n## Profile notes\n\n(to write by hand, issue #18: the cost of each stage "
+                                   "and why each missed target is missed)\n\n## The fragment pipeline\n\n(to write "
+                                   "by hand, issue #18: its design and why)\n";
 
 } // namespace
 

@@ -60,7 +60,8 @@ std::string reportMarkdown(const Environment& env, const std::vector<Row>& rows,
 void writeSvg(const std::filesystem::path& path, const std::vector<Row>& rows, const Environment& env);
 
 /// Writes `generated` to `path`, followed by the hand-written part of the document
-/// already there (everything after HAND_WRITTEN_MARKER), or a placeholder for it.
+/// already there (everything after HAND_WRITTEN_MARKER), or, for a new document,
+/// headed sections that say what to write by hand (issue #18).
 void writeDocument(const std::filesystem::path& path, const std::string& generated);
 
 inline constexpr const char* HAND_WRITTEN_MARKER =
