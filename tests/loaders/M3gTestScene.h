@@ -20,6 +20,8 @@
 #include <fstream>
 #include <string>
 
+#include <unistd.h>
+
 namespace m3g_test {
 
 using json = nlohmann::json;
@@ -30,17 +32,24 @@ inline std::filesystem::path folder() {
     return dir;
 }
 
-/// Writes quad.bin (positions, normals, texcoords, indices) once.
+/// Writes quad.bin (positions, normals, texcoords, indices). CTest runs the
+/// test cases as parallel processes sharing this folder, so the file is
+/// written under a name of this process's own and renamed into place (atomic):
+/// a reader never sees it truncated by another test's rewrite.
 inline void writeQuadBuffer() {
     const float pos[12] = {-1, -1, 0, 1, -1, 0, 1, 1, 0, -1, 1, 0};
     const float nrm[12] = {0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1};
     const float uv[8] = {0, 1, 1, 1, 1, 0, 0, 0};
     const std::uint16_t idx[6] = {0, 1, 2, 0, 2, 3};
-    std::ofstream f(folder() / "quad.bin", std::ios::binary);
-    f.write(reinterpret_cast<const char*>(pos), sizeof pos);
-    f.write(reinterpret_cast<const char*>(nrm), sizeof nrm);
-    f.write(reinterpret_cast<const char*>(uv), sizeof uv);
-    f.write(reinterpret_cast<const char*>(idx), sizeof idx);
+    const auto tmp = folder() / ("quad.bin." + std::to_string(::getpid()));
+    {
+        std::ofstream f(tmp, std::ios::binary);
+        f.write(reinterpret_cast<const char*>(pos), sizeof pos);
+        f.write(reinterpret_cast<const char*>(nrm), sizeof nrm);
+        f.write(reinterpret_cast<const char*>(uv), sizeof uv);
+        f.write(reinterpret_cast<const char*>(idx), sizeof idx);
+    }
+    std::filesystem::rename(tmp, folder() / "quad.bin");
 }
 
 /// Nodes: 0 the quad (mesh 0, material 0), 1 the camera at z = 5. Material 0 is
